@@ -1,0 +1,8 @@
+using GameFramework;
+
+namespace GameApplication.Chapters.C07_BlendingAndFog;
+
+public static class Scenes
+{
+    public static IEnumerable<SceneInfo> All => [];
+}

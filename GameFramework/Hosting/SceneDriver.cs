@@ -1,0 +1,68 @@
+using System.Drawing;
+using OpenTK.Graphics.OpenGL;
+
+namespace GameFramework.Hosting;
+
+/// <summary>
+/// What both hosts do with a scene (book 1.3.2/1.3.4): Initialize, then Resize with the viewport set,
+/// Update with buffered input, Render after a CadetBlue clear, Shutdown. The window calls it in real
+/// time, the offscreen host with a fixed timestep.
+/// </summary>
+public sealed class SceneDriver(Game game)
+{
+    public const float FixedTimestep = 1f / 60f;
+
+    public Game Game { get; } = game;
+    public InputManager Input { get; } = new();
+
+    /// <summary>How many times <see cref="Update"/> has run: the number of the next rendered frame.</summary>
+    public int Updates { get; private set; }
+
+    public void Start(int width, int height)
+    {
+        // Whatever a scene enables it leaves behind at Stop; the next scene starts from GL's defaults.
+        GL.PushAttrib(AttribMask.AllAttribBits);
+        GL.PushClientAttrib(ClientAttribMask.ClientAllAttribBits);
+        ResetMatrices();
+        Game.Input = Input;
+        Game.Initialize();
+        Resize(width, height);
+    }
+
+    public void Resize(int width, int height)
+    {
+        GL.Viewport(0, 0, width, height);
+        Game.Resize(width, height);
+    }
+
+    public void Update(float dTime, InputFrame input)
+    {
+        Input.Update(input);
+        Game.Update(dTime);
+        Updates++;
+    }
+
+    public void Render()
+    {
+        GL.ClearColor(Color.CadetBlue);
+        GL.Clear(ClearBufferMask.ColorBufferBit | ClearBufferMask.DepthBufferBit);
+        Game.Render();
+    }
+
+    public void Stop()
+    {
+        Game.Shutdown();
+        ResetMatrices();
+        GL.PopClientAttrib();
+        GL.PopAttrib();
+    }
+
+    static void ResetMatrices()
+    {
+        foreach (var mode in new[] { MatrixMode.Texture, MatrixMode.Projection, MatrixMode.Modelview })
+        {
+            GL.MatrixMode(mode);
+            GL.LoadIdentity();
+        }
+    }
+}
