@@ -1,0 +1,83 @@
+using OpenTK.Graphics.OpenGL;
+
+namespace GameFramework;
+
+/// <summary>
+/// Book section 1.10, "Loading Meshes": an OBJ mesh in one vertex buffer object, laid out
+/// consecutively (all positions, then all normals, then all texture coordinates) and drawn with
+/// <c>GL.DrawArrays</c>, because the flattened data needs no index buffer.
+/// </summary>
+public class OBJModel
+{
+    protected int vertexBuffer = -1;
+    protected bool hasNormals = false;
+    protected bool hasUvs = false;
+    // Float counts, as in the book: numVerts is 3 per vertex, numUvs 2 per vertex.
+    protected int numVerts = 0;
+    protected int numNormals = 0;
+    protected int numUvs = 0;
+
+    /// <summary>Reads <paramref name="path"/> and uploads it; needs a current GL context.</summary>
+    /// <exception cref="UserError">The file is missing or not valid OBJ.</exception>
+    public OBJModel(string path) : this(ObjLoader.Load(path)) { }
+
+    public OBJModel(ObjMesh mesh)
+    {
+        hasNormals = mesh.HasNormals;
+        hasUvs = mesh.HasTexCoords;
+        numVerts = mesh.Positions.Length;
+        numNormals = mesh.Normals.Length;
+        numUvs = mesh.TexCoords.Length;
+
+        var data = new float[numVerts + numNormals + numUvs];
+        mesh.Positions.CopyTo(data, 0);
+        mesh.Normals.CopyTo(data, numVerts);
+        mesh.TexCoords.CopyTo(data, numVerts + numNormals);
+
+        vertexBuffer = GL.GenBuffer();
+        GL.BindBuffer(BufferTarget.ArrayBuffer, vertexBuffer);
+        GL.BufferData(BufferTarget.ArrayBuffer, new IntPtr(data.Length * sizeof(float)), data, BufferUsageHint.StaticDraw);
+        GL.BindBuffer(BufferTarget.ArrayBuffer, 0);
+    }
+
+    /// <summary>Vertices drawn by <see cref="Render"/> (three per triangle).</summary>
+    public int VertexCount => numVerts / 3;
+    public bool HasNormals => hasNormals;
+    public bool HasUvs => hasUvs;
+    /// <summary>The GL buffer name, or -1 once destroyed.</summary>
+    public int VertexBuffer => vertexBuffer;
+
+    public void Destroy()
+    {
+        if (vertexBuffer == -1) return;
+        GL.BindBuffer(BufferTarget.ArrayBuffer, 0);
+        GL.DeleteBuffer(vertexBuffer);
+        vertexBuffer = -1;
+    }
+
+    public void Render(bool useNormals = true, bool useTextures = true)
+    {
+        if (vertexBuffer == -1) return;
+        if (!hasNormals) useNormals = false;
+        if (!hasUvs) useTextures = false;
+
+        GL.EnableClientState(ArrayCap.VertexArray);
+        if (useNormals) GL.EnableClientState(ArrayCap.NormalArray);
+        if (useTextures) GL.EnableClientState(ArrayCap.TextureCoordArray);
+
+        GL.BindBuffer(BufferTarget.ArrayBuffer, vertexBuffer);
+        // With a buffer bound the last argument is a byte offset into it. The offsets always count
+        // the normals, whether or not this call uses them.
+        GL.VertexPointer(3, VertexPointerType.Float, 0, IntPtr.Zero);
+        if (useNormals) GL.NormalPointer(NormalPointerType.Float, 0, new IntPtr(numVerts * sizeof(float)));
+        if (useTextures) GL.TexCoordPointer(2, TexCoordPointerType.Float, 0, new IntPtr((numVerts + numNormals) * sizeof(float)));
+
+        // The count is in vertices; numVerts counts floats.
+        GL.DrawArrays(PrimitiveType.Triangles, 0, numVerts / 3);
+
+        GL.BindBuffer(BufferTarget.ArrayBuffer, 0);
+        if (useTextures) GL.DisableClientState(ArrayCap.TextureCoordArray);
+        if (useNormals) GL.DisableClientState(ArrayCap.NormalArray);
+        GL.DisableClientState(ArrayCap.VertexArray);
+    }
+}
