@@ -62,6 +62,7 @@ public static class Program
         var info = new Command("info", "Print GL vendor, renderer and version of the offscreen context.");
         info.SetAction(_ => Info());
         root.Subcommands.Add(info);
+        root.Subcommands.Add(Cli.ObjInfoCommand.Create());
         return root;
     }
 

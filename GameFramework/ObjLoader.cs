@@ -140,11 +140,11 @@ public static class ObjLoader
                 var parts = words[i + 1].Split('/');
                 if (parts.Length > 3 || parts[0].Length == 0)
                     throw Error($"'{Shorten(words[i + 1])}' is not a face vertex (forms: v, v/vt, v/vt/vn, v//vn)");
-                int v = Resolve(parts[0], vertices.Count / 3, "vertex");
-                int vt = parts.Length > 1 && parts[1].Length > 0 ? Resolve(parts[1], texCoords.Count / 2, "texture coordinate") : -1;
+                int v = Resolve(parts[0], vertices.Count / 3, "vertex", "vertices");
+                int vt = parts.Length > 1 && parts[1].Length > 0 ? Resolve(parts[1], texCoords.Count / 2, "texture coordinate", "texture coordinates") : -1;
                 if (parts.Length > 2 && parts[2].Length == 0)
                     throw Error($"'{Shorten(words[i + 1])}' ends in '/' without a normal index");
-                int vn = parts.Length > 2 ? Resolve(parts[2], normals.Count / 3, "normal") : -1;
+                int vn = parts.Length > 2 ? Resolve(parts[2], normals.Count / 3, "normal", "normals") : -1;
                 if ((hasUv ??= vt >= 0) != vt >= 0 || (hasNormal ??= vn >= 0) != vn >= 0)
                     throw Error("the vertices of one face mix forms (all must be v, v/vt, v/vt/vn or v//vn alike)");
                 corners[i] = (v, vt, vn);
@@ -176,14 +176,14 @@ public static class ObjLoader
             };
 
         /// <summary>OBJ indices are 1-based; negative ones count back from the last element read so far.</summary>
-        int Resolve(string word, int defined, string what)
+        int Resolve(string word, int defined, string what, string plural)
         {
             if (!int.TryParse(word, NumberStyles.AllowLeadingSign, CultureInfo.InvariantCulture, out int index))
                 throw Error($"'{Shorten(word)}' is not a {what} index");
             if (index == 0) throw Error($"{what} index 0: OBJ indices start at 1 (or are negative, counting back)");
             int resolved = index > 0 ? index - 1 : defined + index;
             if (resolved < 0 || resolved >= defined)
-                throw Error($"{what} index {index} is out of range: {defined} {what}{(defined == 1 ? "" : "s")} defined so far");
+                throw Error($"{what} index {index} is out of range: {defined} {(defined == 1 ? what : plural)} defined so far");
             return resolved;
         }
 

@@ -1,0 +1,29 @@
+using System.CommandLine;
+using GameFramework;
+
+namespace GameApplication.Cli;
+
+/// <summary>`obj-info FILE`: what the OBJ loader of book section 1.10 makes of a file, without any GL.</summary>
+public static class ObjInfoCommand
+{
+    public static Command Create()
+    {
+        var file = new Argument<string>("file") { Description = "The Wavefront OBJ file to read." };
+        var command = new Command("obj-info", "Print the vertex and triangle counts of an OBJ file (a broken file: the error, exit code 2).") { file };
+        command.SetAction(parseResult => Run(parseResult.GetValue(file)!));
+        return command;
+    }
+
+    /// <exception cref="UserError">The file is missing or not valid OBJ.</exception>
+    static int Run(string path)
+    {
+        var mesh = ObjLoader.Load(path);
+        Console.WriteLine($"{path}:");
+        Console.WriteLine($"  vertices:            {mesh.VertexCount}");
+        Console.WriteLine($"  triangles:           {mesh.TriangleCount} (from {mesh.FaceCount} faces)");
+        Console.WriteLine($"  normals:             {mesh.NormalCount}{(mesh.HasNormals ? "" : " (faces use none)")}");
+        Console.WriteLine($"  texture coordinates: {mesh.TexCoordCount}{(mesh.HasTexCoords ? "" : " (faces use none)")}");
+        Console.WriteLine($"  drawn vertices:      {mesh.TriangleCount * 3} (flattened for DrawArrays)");
+        return 0;
+    }
+}

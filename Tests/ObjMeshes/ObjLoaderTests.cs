@@ -1,0 +1,137 @@
+using NUnit.Framework;
+using System.Text;
+using GameFramework;
+
+namespace Tests.ObjMeshes;
+
+/// <summary>The OBJ reader of book section 1.10 without GL: what it accepts, how it flattens, how it fails.</summary>
+public class ObjLoaderTests
+{
+    const string Square = "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\n";
+
+    static float[] Corner(float[] data, int corner, int size) => data.Skip(corner * size).Take(size).ToArray();
+
+    [Test]
+    public void Plain_vertex_indices_are_one_based()
+    {
+        var mesh = ObjLoader.Parse(Square + "f 1 2 3\n", "t.obj");
+        Assert.That(mesh.TriangleCount, Is.EqualTo(1));
+        Assert.That(mesh.Positions, Is.EqualTo(new float[] { 0, 0, 0, 1, 0, 0, 1, 1, 0 }));
+        Assert.That(mesh.HasNormals, Is.False);
+        Assert.That(mesh.HasTexCoords, Is.False);
+    }
+
+    [Test]
+    public void All_four_face_forms_pick_the_right_attributes()
+    {
+        string attrs = "vt 0.25 0.75\nvt 0.5 0.5 0.9\nvn 0 0 1\nvn 0 1 0\n";
+        var vVt = ObjLoader.Parse(Square + attrs + "f 1/2 2/1 3/2\n", "t.obj");
+        Assert.That(vVt.TexCoords, Is.EqualTo(new[] { 0.5f, 0.5f, 0.25f, 0.75f, 0.5f, 0.5f }), "vt keeps u and v and drops w");
+        Assert.That(vVt.HasNormals, Is.False);
+
+        var full = ObjLoader.Parse(Square + attrs + "f 4/1/2 3/2/1 2/1/2\n", "t.obj");
+        Assert.That(Corner(full.Positions, 0, 3), Is.EqualTo(new float[] { 0, 1, 0 }));
+        Assert.That(Corner(full.Normals, 0, 3), Is.EqualTo(new float[] { 0, 1, 0 }));
+        Assert.That(Corner(full.Normals, 1, 3), Is.EqualTo(new float[] { 0, 0, 1 }));
+        Assert.That(Corner(full.TexCoords, 1, 2), Is.EqualTo(new[] { 0.5f, 0.5f }));
+
+        // The book's example: f 1//2 4//5 6//8 takes 1,4,6 as positions and 2,5,8 as normals.
+        var vVn = ObjLoader.Parse(Square + attrs + "f 1//2 3//1 4//2\n", "t.obj");
+        Assert.That(vVn.HasTexCoords, Is.False);
+        Assert.That(vVn.Normals, Is.EqualTo(new float[] { 0, 1, 0, 0, 0, 1, 0, 1, 0 }));
+        Assert.That(Corner(vVn.Positions, 1, 3), Is.EqualTo(new float[] { 1, 1, 0 }));
+    }
+
+    [Test]
+    public void Negative_indices_count_back_from_the_last_element_read()
+    {
+        var mesh = ObjLoader.Parse("v 9 9 9\n" + Square + "vn 1 0 0\nf -4//-1 -3//-1 -2//-1\nv 5 5 5\nf -1//-1 -2//-1 -3//-1\n", "t.obj");
+        Assert.That(Corner(mesh.Positions, 0, 3), Is.EqualTo(new float[] { 0, 0, 0 }));
+        Assert.That(Corner(mesh.Positions, 2, 3), Is.EqualTo(new float[] { 1, 1, 0 }));
+        // After the sixth v, -1 is (5,5,5) and -3 is (1,1,0).
+        Assert.That(Corner(mesh.Positions, 3, 3), Is.EqualTo(new float[] { 5, 5, 5 }));
+        Assert.That(Corner(mesh.Positions, 5, 3), Is.EqualTo(new float[] { 1, 1, 0 }));
+    }
+
+    [Test]
+    public void Polygons_become_triangle_fans_around_their_first_vertex()
+    {
+        var mesh = ObjLoader.Parse(Square + "v 0.5 1.5 0\nf 1 2 3 5 4\n", "t.obj");
+        Assert.That(mesh.FaceCount, Is.EqualTo(1));
+        Assert.That(mesh.TriangleCount, Is.EqualTo(3));
+        var corners = Enumerable.Range(0, 9).Select(i => (Corner(mesh.Positions, i, 3)[0], Corner(mesh.Positions, i, 3)[1])).ToArray();
+        Assert.That(corners, Is.EqualTo(new[] { (0f, 0f), (1f, 0f), (1f, 1f), (0f, 0f), (1f, 1f), (0.5f, 1.5f), (0f, 0f), (0.5f, 1.5f), (0f, 1f) }));
+    }
+
+    [Test]
+    public void Comments_blank_lines_CRLF_BOM_tabs_and_leading_spaces_are_fine()
+    {
+        string text = "\uFEFF# a comment\r\n\r\n   \r\n\tv\t0  0 0 # trailing comment\r\n  v 1 0 0\r\nv 1e0 1.0E+0 -0.0\r\n\r\n\t f 1 2\t3\r\n";
+        var bytes = Encoding.UTF8.GetPreamble().Concat(Encoding.UTF8.GetBytes(text.TrimStart('\uFEFF'))).ToArray();
+        string path = Path.Combine(TestContext.CurrentContext.WorkDirectory, "bom-crlf.obj");
+        File.WriteAllBytes(path, bytes);
+        var mesh = ObjLoader.Load(path);
+        Assert.That(mesh.VertexCount, Is.EqualTo(3));
+        Assert.That(mesh.TriangleCount, Is.EqualTo(1));
+        Assert.That(Corner(mesh.Positions, 2, 3), Is.EqualTo(new float[] { 1, 1, 0 }));
+        // The same text as a string with the mark still in it.
+        Assert.That(ObjLoader.Parse(text, "t.obj").TriangleCount, Is.EqualTo(1));
+    }
+
+    [Test]
+    public void Grouping_smoothing_and_material_statements_are_accepted()
+    {
+        var mesh = ObjLoader.Parse("mtllib cube.mtl\no Cube\ng side\ns off\ns 1\nusemtl Material_ray.png\n" + Square + "f 1 2 3\nl 1 2\n", "t.obj");
+        Assert.That(mesh.TriangleCount, Is.EqualTo(1));
+    }
+
+    [Test]
+    public void An_empty_file_and_a_file_of_blank_lines_end()
+    {
+        Assert.That(ObjLoader.Parse("", "t.obj").TriangleCount, Is.Zero);
+        // The book's loop never read past the first short line.
+        Assert.That(ObjLoader.Parse("\n\n\nv 0 0 0\n\nv 1 0 0\nv 0 1 0\n\nf 1 2 3\n\n", "t.obj").TriangleCount, Is.EqualTo(1));
+    }
+
+    static string ErrorOf(string text) =>
+        Assert.Throws<UserError>(() => ObjLoader.Parse(text, "broken.obj"))!.Message;
+
+    [TestCase("v 1 2\n", 1, "'v' needs 3 to 7 numbers")]
+    [TestCase(Square + "f 1 2\n", 5, "a face needs at least 3 vertices")]
+    [TestCase(Square + "f 1 2 5\n", 5, "vertex index 5 is out of range: 4 vertices defined so far")]
+    [TestCase(Square + "f 1 2 -5\n", 5, "vertex index -5 is out of range")]
+    [TestCase(Square + "f 0 1 2\n", 5, "vertex index 0")]
+    [TestCase(Square + "f 1//1 2//1 3//1\n", 5, "normal index 1 is out of range: 0 normals defined so far")]
+    [TestCase(Square + "vt 0 0\nf 1/2 2/1 3/1\n", 6, "texture coordinate index 2 is out of range")]
+    [TestCase(Square + "f 1 2 x\n", 5, "'x' is not a vertex index")]
+    [TestCase(Square + "f 1 2 /3\n", 5, "is not a face vertex")]
+    [TestCase(Square + "vn 0 0 1\nf 1// 2//1 3//1\n", 6, "without a normal index")]
+    [TestCase("v 1 0 zero\n", 1, "'zero' is not a number")]
+    [TestCase("v 1,5 0 0\n", 1, "'1,5' is not a number")]
+    [TestCase("v 1 0 NaN\n", 1, "'NaN' is not a number")]
+    [TestCase("\n# c\nhello world\n", 3, "'hello' is not an OBJ statement")]
+    [TestCase(Square + "vn 0 0 1\nf 1//1 2 3//1\n", 6, "mix forms")]
+    [TestCase(Square + "vn 0 0 1\nf 1//1 2//1 3//1\nf 1 3 4\n", 7, "the face on line 6 has normals")]
+    public void A_broken_line_is_one_error_with_file_and_line(string text, int line, string message)
+    {
+        string error = ErrorOf(text);
+        Assert.That(error, Does.StartWith($"broken.obj:{line}: "));
+        Assert.That(error, Does.Contain(message));
+    }
+
+    [Test]
+    public void A_missing_file_is_a_user_error_naming_it()
+    {
+        var e = Assert.Throws<UserError>(() => ObjLoader.Load("no/such/mesh.obj"))!;
+        Assert.That(e.Message, Does.StartWith("no/such/mesh.obj: cannot open OBJ file"));
+    }
+
+    [Test]
+    public void A_binary_file_is_rejected_not_loaded_as_nothing()
+    {
+        string path = Path.Combine(TestContext.CurrentContext.WorkDirectory, "not-an-obj.obj");
+        File.WriteAllBytes(path, [0x89, (byte)'P', (byte)'N', (byte)'G', 13, 10, 26, 10, 0, 0, 0, 13]);
+        var e = Assert.Throws<UserError>(() => ObjLoader.Load(path))!;
+        Assert.That(e.Message, Does.Contain(":1: "));
+    }
+}
