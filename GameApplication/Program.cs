@@ -26,7 +26,7 @@ public static class Program
                 Console.Error.WriteLine("Run with --help for usage.");
                 return 2;
             }
-            return parsed.Invoke();
+            return parsed.Invoke(new InvocationConfiguration { EnableDefaultExceptionHandler = false });
         }
         catch (UserError e) { Console.Error.WriteLine($"error: {e.Message}"); return 2; }
         catch (EnvironmentError e) { Console.Error.WriteLine($"error: {e.Message}"); return 1; }

@@ -8,7 +8,11 @@ internal static unsafe class OSMesa
     public const int RGBA = 0x1908;          // GL_RGBA
     public const int UnsignedByte = 0x1401;  // GL_UNSIGNED_BYTE
 
-    static readonly string[] LibraryNames = ["libOSMesa.so.8", "libOSMesa.so.6", "libOSMesa.so"];
+    /// <summary>The library to load; OPENGL1X_OSMESA names another one (a custom Mesa build, or a test of the error).</summary>
+    static string[] LibraryNames =>
+        Environment.GetEnvironmentVariable("OPENGL1X_OSMESA") is { Length: > 0 } custom
+            ? [custom]
+            : ["libOSMesa.so.8", "libOSMesa.so.6", "libOSMesa.so"];
     static IntPtr library;
 
     static delegate* unmanaged<int, int, int, int, IntPtr, IntPtr> createContextExt;

@@ -1,0 +1,109 @@
+using GameFramework;
+using GameFramework.Hosting;
+using GameFramework.Imaging;
+using OpenTK.Graphics.OpenGL;
+using Tests.Support;
+
+namespace Tests.Framework;
+
+public class HostTests
+{
+    sealed class Recorder : Game
+    {
+        public readonly List<string> Calls = [];
+        public int Updates;
+        public float Time;
+        public override void Initialize() => Calls.Add("Initialize");
+        public override void Resize(int width, int height) { base.Resize(width, height); Calls.Add($"Resize {width}x{height}"); }
+        public override void Update(float dTime) { Updates++; Time += dTime; }
+        public override void Render() => Calls.Add($"Render after {Updates}");
+        public override void Shutdown() => Calls.Add("Shutdown");
+    }
+
+    [Test]
+    public void FrameNIsNUpdatesThenOneRender()
+    {
+        var game = new Recorder();
+        OffscreenHost.Render(() => game, [0, 3, 10], 16, 16);
+        Assert.Multiple(() =>
+        {
+            Assert.That(game.Calls, Is.EqualTo(new[] { "Initialize", "Resize 16x16", "Render after 0", "Render after 3", "Render after 10", "Shutdown" }));
+            Assert.That(game.Time, Is.EqualTo(10 / 60f).Within(1e-6));
+        });
+    }
+
+    sealed class Broken : Game
+    {
+        public override void Render() => GL.Begin(PrimitiveType.Points + 1000); // an invalid enum
+    }
+
+    [Test]
+    public void AGLErrorInAFrameFailsTheRun() =>
+        Assert.That(() => OffscreenHost.RenderFrame(() => new Broken(), 0, 8, 8),
+            Throws.TypeOf<GLErrorException>().With.Message.Contains("InvalidEnum").And.Message.Contains("frame 0"));
+
+    sealed class Leaky : Game
+    {
+        public override void Initialize() { GL.Enable(EnableCap.CullFace); GL.PolygonMode(MaterialFace.FrontAndBack, PolygonMode.Line); }
+    }
+
+    [Test]
+    public void DriverRestoresStateBetweenScenesInOneContext()
+    {
+        using var context = new OffscreenContext(8, 8);
+        var driver = new SceneDriver(new Leaky());
+        driver.Start(8, 8);
+        driver.Stop();
+        var mode = new int[2];
+        GL.GetInteger(GetPName.PolygonMode, mode);
+        Assert.Multiple(() =>
+        {
+            Assert.That(GL.IsEnabled(EnableCap.CullFace), Is.False);
+            Assert.That((PolygonMode)mode[0], Is.EqualTo(PolygonMode.Fill));
+        });
+        GLCheck.ThrowIfError("driver start/stop");
+    }
+
+    [Test]
+    public void ClearIsCadetBlue()
+    {
+        var image = TestRender.Frame("clear-window", 0, 32, 24);
+        for (int y = 0; y < 24; y += 7) for (int x = 0; x < 32; x += 5) Pixels.AssertColor(image, x, y, Pixels.CadetBlue, 0);
+    }
+
+    [Test]
+    public void ContextHasDepthStencilAndReadsBackTopRowFirst()
+    {
+        using var context = new OffscreenContext(4, 4);
+        Assert.Multiple(() =>
+        {
+            Assert.That(GL.GetInteger(GetPName.DepthBits), Is.GreaterThanOrEqualTo(24));
+            Assert.That(GL.GetInteger(GetPName.StencilBits), Is.GreaterThanOrEqualTo(8));
+        });
+        GL.ClearColor(0, 0, 0, 1);
+        GL.Clear(ClearBufferMask.ColorBufferBit);
+        GL.Enable(EnableCap.ScissorTest);
+        GL.Scissor(0, 3, 4, 1); // GL's top row (y counts up)
+        GL.ClearColor(1, 0, 0, 1);
+        GL.Clear(ClearBufferMask.ColorBufferBit);
+        GL.Disable(EnableCap.ScissorTest);
+        RgbaImage image = context.ReadPixels();
+        Assert.Multiple(() =>
+        {
+            Assert.That(image[0, 0].R, Is.EqualTo(255), "row 0 of the image is the top of the screen");
+            Assert.That(image[0, 3].R, Is.EqualTo(0));
+        });
+    }
+
+    [Test]
+    public void SameFrameRendersByteIdenticallyTwice()
+    {
+        foreach (var scene in GameApplication.SceneCatalog.All)
+        {
+            int frame = scene.GoldenFrames.Max();
+            var first = TestRender.Frame(scene.Id, frame);
+            var second = TestRender.Frame(scene.Id, frame);
+            Assert.That(second.SameAs(first), Is.True, $"{scene.Id} frame {frame} rendered differently twice");
+        }
+    }
+}

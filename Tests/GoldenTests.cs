@@ -1,0 +1,35 @@
+using GameApplication;
+using Tests.Support;
+
+namespace Tests;
+
+/// <summary>Every scene of the catalogue, at each of its golden frames, against Tests/Goldens/&lt;id&gt;/frame-&lt;N&gt;.png.</summary>
+public class GoldenTests
+{
+    public static IEnumerable<TestCaseData> Cases() =>
+        SceneCatalog.All.SelectMany(scene => scene.GoldenFrames.Select(frame =>
+            new TestCaseData(scene.Id, frame).SetName($"Golden({scene.Id}, frame {frame})")));
+
+    [TestCaseSource(nameof(Cases))]
+    public void MatchesGolden(string sceneId, int frame)
+    {
+        var actual = TestRender.Frame(sceneId, frame); // throws on any GL error
+        GoldenComparer.AssertMatches(sceneId, frame, actual,
+            Path.Combine(GoldenComparer.GoldenRoot, sceneId, $"frame-{frame}.png"));
+    }
+
+    [Test]
+    public void EverySceneHasAGoldenFrame()
+    {
+        var without = SceneCatalog.All.Where(s => s.GoldenFrames.Length == 0).Select(s => s.Id).ToList();
+        Assert.That(without, Is.Empty, "scenes without golden frames");
+    }
+
+    [Test]
+    public void NoGoldenFolderWithoutAScene()
+    {
+        var ids = SceneCatalog.All.Select(s => s.Id).ToHashSet();
+        var orphans = Directory.GetDirectories(GoldenComparer.GoldenRoot).Select(Path.GetFileName).Where(d => !ids.Contains(d!)).ToList();
+        Assert.That(orphans, Is.Empty, "golden folders whose scene no longer exists");
+    }
+}

@@ -1,0 +1,75 @@
+using System.Net;
+using System.Text;
+using GameFramework.Imaging;
+
+namespace Tests.Support;
+
+/// <summary>
+/// Compares a render with its golden. On a mismatch it writes actual, expected and diff PNGs under the
+/// test results, attaches them to the test, and adds them to an HTML page of all failures of the run.
+/// </summary>
+public static class GoldenComparer
+{
+    public const string BlessCommand = "dotnet run --project GameApplication -- render {0} --out Tests/Goldens";
+
+    /// <summary>Tests/Goldens in the source tree (goldens are also copied next to the test binary).</summary>
+    public static string GoldenRoot => Path.Combine(AppContext.BaseDirectory, "Goldens");
+
+    public static string FailureRoot =>
+        Path.Combine(TestContext.CurrentContext.WorkDirectory, "golden-failures");
+
+    static readonly Dictionary<string, List<(string Name, string Message, string Actual, string Expected, string Diff)>> Reports = [];
+
+    /// <summary>Asserts that <paramref name="actual"/> matches the golden at <paramref name="goldenPath"/>.</summary>
+    public static void AssertMatches(string sceneId, int frame, RgbaImage actual, string goldenPath,
+        int channelTolerance = ImageDiff.DefaultChannelTolerance, double maxFraction = ImageDiff.DefaultMaxFraction,
+        string? failureRoot = null)
+    {
+        failureRoot ??= FailureRoot;
+        string name = $"{sceneId}-frame-{frame}";
+        if (!File.Exists(goldenPath))
+        {
+            string written = Write(failureRoot, name, "actual", actual);
+            TestContext.AddTestAttachment(written, "actual render");
+            Assert.Fail($"no golden {goldenPath} for {sceneId} frame {frame}. Look at {written}; if it shows what the section teaches, bless it with: {string.Format(BlessCommand, sceneId)}");
+        }
+        var expected = Png.Read(goldenPath);
+        var result = ImageDiff.Compare(expected, actual, channelTolerance);
+        if (ImageDiff.Passes(result, maxFraction)) return;
+
+        string actualPath = Write(failureRoot, name, "actual", actual);
+        string expectedPath = Write(failureRoot, name, "expected", expected);
+        string diffPath = result.DiffImage != null ? Write(failureRoot, name, "diff", result.DiffImage) : expectedPath;
+        foreach (var (path, what) in new[] { (actualPath, "actual"), (expectedPath, "expected"), (diffPath, "diff") })
+            TestContext.AddTestAttachment(path, what);
+        string message = $"{sceneId} frame {frame} differs from its golden: {result.Describe()} (allowed: channel delta {channelTolerance}, fraction {maxFraction:P3})";
+        string page = AddToReport(failureRoot, name, message, actualPath, expectedPath, diffPath);
+        Assert.Fail($"{message}. Side by side: {page}. If the change is intended, look at the new render and re-bless: {string.Format(BlessCommand, sceneId)}");
+    }
+
+    static string Write(string root, string name, string kind, RgbaImage image)
+    {
+        string path = Path.Combine(root, $"{name}.{kind}.png");
+        Png.Write(path, image);
+        return path;
+    }
+
+    static string AddToReport(string root, string name, string message, string actual, string expected, string diff)
+    {
+        lock (Reports)
+        {
+            if (!Reports.TryGetValue(root, out var failures)) Reports[root] = failures = [];
+            failures.Add((name, message, actual, expected, diff));
+            var html = new StringBuilder("<!doctype html><meta charset=utf-8><title>Golden failures</title>")
+                .Append("<style>body{font-family:sans-serif}td{vertical-align:top}img{max-width:400px;image-rendering:pixelated}</style>")
+                .Append($"<h1>{failures.Count} golden failure(s)</h1><table><tr><th>actual</th><th>expected</th><th>diff (magenta = differs)</th></tr>");
+            foreach (var f in failures)
+                html.Append($"<tr><td colspan=3><h2>{WebUtility.HtmlEncode(f.Name)}</h2>{WebUtility.HtmlEncode(f.Message)}</td></tr>")
+                    .Append($"<tr><td><img src=\"{Path.GetFileName(f.Actual)}\"></td><td><img src=\"{Path.GetFileName(f.Expected)}\"></td><td><img src=\"{Path.GetFileName(f.Diff)}\"></td></tr>");
+            html.Append("</table>");
+            string page = Path.Combine(root, "index.html");
+            File.WriteAllText(page, html.ToString());
+            return page;
+        }
+    }
+}

@@ -1,0 +1,25 @@
+using GameApplication;
+using GameFramework;
+using GameFramework.Hosting;
+using GameFramework.Imaging;
+
+namespace Tests.Support;
+
+/// <summary>Offscreen renders for tests, at the goldens' size unless told otherwise.</summary>
+public static class TestRender
+{
+    public const int Width = 400, Height = 300;
+
+    public static RgbaImage Frame(string sceneId, int frame, int width = Width, int height = Height)
+    {
+        var scene = SceneCatalog.Find(sceneId);
+        return OffscreenHost.RenderFrame(scene.Create, frame, width, height, scene.Script);
+    }
+
+    public static RgbaImage Frame(Func<Game> create, int frame, int width = Width, int height = Height, InputScript? script = null) =>
+        OffscreenHost.RenderFrame(create, frame, width, height, script);
+
+    /// <summary>Pixel column and row (top first) of a normalised-device-coordinate point, pixel centres at +0.5.</summary>
+    public static (int X, int Y) NdcToPixel(float x, float y, int width = Width, int height = Height) =>
+        ((int)MathF.Floor((x + 1) * 0.5f * width), (int)MathF.Floor((1 - y) * 0.5f * height));
+}
