@@ -49,6 +49,20 @@ public sealed class MainGameWindow : GameWindow
 
     SceneInfo Scene => SceneCatalog.All[sceneIndex];
 
+    bool showingKeys;
+
+    /// <summary>"1.4.9 Quadrilaterals and Polygons — Sample (2/15)", as the window title.</summary>
+    string SceneTitle => $"{Scene.Section} {Scene.SectionTitle} — {Scene.Title} ({sceneIndex + 1}/{SceneCatalog.All.Count})   [F1: keys]";
+
+    /// <summary>F1 shows the keys in the title (and on the console) until pressed again.</summary>
+    void ToggleKeyHelp()
+    {
+        showingKeys = !showingKeys;
+        string keys = Scene.Keys.Length > 0 ? $"Scene: {Scene.Keys}. {HostKeys}" : HostKeys;
+        Title = showingKeys ? keys : SceneTitle;
+        if (showingKeys) Console.WriteLine($"Keys: {keys}");
+    }
+
     /// <summary>Opens the window; fails with an <see cref="EnvironmentError"/> when there is no X display.</summary>
     public static MainGameWindow Open(SceneInfo scene)
     {
@@ -95,7 +109,8 @@ public sealed class MainGameWindow : GameWindow
         driver = new SceneDriver(Scene.Create());
         driver.Start(ClientSize.Width, ClientSize.Height);
         reportedError = false;
-        Title = $"{Scene.Section} {Scene.SectionTitle} — {Scene.Title} ({sceneIndex + 1}/{SceneCatalog.All.Count})   [F1 keys]";
+        showingKeys = false;
+        Title = SceneTitle;
         Console.WriteLine($"{Scene.Section} {Scene.Title}: {Scene.Teaches}" + (Scene.Keys.Length > 0 ? $" Keys: {Scene.Keys}" : ""));
     }
 
@@ -132,7 +147,7 @@ public sealed class MainGameWindow : GameWindow
         else if (input.KeyPressed(Key.PageDown)) SwitchTo(ctrl ? ChapterStart(+1) : sceneIndex + 1);
         else if (input.KeyPressed(Key.PageUp)) SwitchTo(ctrl ? ChapterStart(-1) : sceneIndex - 1);
         else if (input.KeyPressed(Key.F5)) SwitchTo(sceneIndex);
-        else if (input.KeyPressed(Key.F1)) Console.WriteLine($"Keys: {HostKeys}" + (Scene.Keys.Length > 0 ? $"; this scene: {Scene.Keys}" : ""));
+        else if (input.KeyPressed(Key.F1)) ToggleKeyHelp();
         else if (input.KeyPressed(Key.F12)) SaveScreenshotNextFrame = $"screenshot-{Scene.Id}-{DateTime.Now:yyyyMMdd-HHmmss}.png";
     }
 
