@@ -1,4 +1,3 @@
-using NUnit.Framework;
 using GameFramework;
 
 namespace Tests.ObjMeshes;
