@@ -63,6 +63,7 @@ public static class Program
         info.SetAction(_ => Info());
         root.Subcommands.Add(info);
         root.Subcommands.Add(Cli.ObjInfoCommand.Create());
+        root.Subcommands.Add(Cli.ViewCommand.Create());
         return root;
     }
 

@@ -1,3 +1,4 @@
+using Math_Implementation;
 using OpenTK.Graphics.OpenGL;
 
 namespace GameFramework;
@@ -29,6 +30,19 @@ public class OBJModel
         numNormals = mesh.Normals.Length;
         numUvs = mesh.TexCoords.Length;
 
+        if (numVerts > 0)
+        {
+            var min = new Vector3(float.MaxValue, float.MaxValue, float.MaxValue);
+            var max = new Vector3(float.MinValue, float.MinValue, float.MinValue);
+            for (int i = 0; i < numVerts; i += 3)
+            {
+                var p = new Vector3(mesh.Positions[i], mesh.Positions[i + 1], mesh.Positions[i + 2]);
+                min = new Vector3(MathF.Min(min.X, p.X), MathF.Min(min.Y, p.Y), MathF.Min(min.Z, p.Z));
+                max = new Vector3(MathF.Max(max.X, p.X), MathF.Max(max.Y, p.Y), MathF.Max(max.Z, p.Z));
+            }
+            (BoundsMin, BoundsMax) = (min, max);
+        }
+
         var data = new float[numVerts + numNormals + numUvs];
         mesh.Positions.CopyTo(data, 0);
         mesh.Normals.CopyTo(data, numVerts);
@@ -44,6 +58,9 @@ public class OBJModel
     public int VertexCount => numVerts / 3;
     public bool HasNormals => hasNormals;
     public bool HasUvs => hasUvs;
+    /// <summary>Corners of the axis-aligned box around the drawn vertices (zero for an empty mesh).</summary>
+    public Vector3 BoundsMin { get; }
+    public Vector3 BoundsMax { get; }
     /// <summary>The GL buffer name, or -1 once destroyed.</summary>
     public int VertexBuffer => vertexBuffer;
 

@@ -20,9 +20,9 @@ AddPart(16, 24, (0, 0, 0), (0.85, 0.95, 0.80), p =>
     }
     return (x, y, z);
 });
-// Ears: flat discs on either side, their flat faces pointing sideways-forward.
+// Ears: flat discs on either side, their flat faces turned 30° out from facing forward.
 foreach (var side in new[] { -1.0, 1.0 })
-    AddPart(8, 12, (side * 1.05, 0.20, -0.05), (0.32, 0.40, 0.14), p => p, tiltY: side * 70);
+    AddPart(8, 12, (side * 1.08, 0.22, -0.05), (0.30, 0.38, 0.12), p => p, tiltY: side * 30);
 
 // One normal per face, shared by faces that point the same way (as the book's file does).
 var normals = new List<string>();

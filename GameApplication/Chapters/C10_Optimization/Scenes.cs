@@ -13,5 +13,7 @@ public static class Scenes
         new("vbo-cube", "1.10.2.6", "On Your Own", "VBO cube", () => new VBOExample(), [0],
             "The same cube from a vertex buffer and an index buffer in GPU memory, drawn with byte offsets; identical to the vertex-array cube.",
             IsExercise: true),
+        new("obj-model", "1.10.3.2", "Test it", "OBJLoadingExample", () => new OBJLoadingExample(), [0, 180, 360],
+            "The project's stand-in for the book's monkey, read from Assets/Meshes/test_object.obj into one VBO, lit green, the camera orbiting at 30°/s."),
     ];
 }
