@@ -64,6 +64,7 @@ public static class Program
         root.Subcommands.Add(info);
         root.Subcommands.Add(Cli.ObjInfoCommand.Create());
         root.Subcommands.Add(Cli.ViewCommand.Create());
+        root.Subcommands.Add(Cli.BenchCommand.Create());
         return root;
     }
 
