@@ -1,9 +1,16 @@
 using GameFramework;
+using OpenTK.Input;
 
 namespace GameApplication.Chapters.C10_Optimization;
 
 public static class Scenes
 {
+    /// <summary>The camera scenes' scripted input: a left-drag of 50 px to the right (turning right 10°),
+    /// then W held for 60 updates (10 units along the view), passing the head at the origin.</summary>
+    public static InputScript WalkPastTheHead => new InputScript().Drag(1, 30, 200, 150, 250, 150).Hold(Key.W, 31, 90);
+
+    public const string CameraKeys = "W/S forward/back, A/D sideways, left-drag to look";
+
     public static IEnumerable<SceneInfo> All =>
     [
         new("draw-arrays-cube", "1.10.1.5", "DrawArrays", "Interleaved, pinned vertex array cube", () => new DrawArraysExample(), [0],
@@ -15,5 +22,14 @@ public static class Scenes
             IsExercise: true),
         new("obj-model", "1.10.3.2", "Test it", "OBJLoadingExample", () => new OBJLoadingExample(), [0, 180, 360],
             "The project's stand-in for the book's monkey, read from Assets/Meshes/test_object.obj into one VBO, lit green, the camera orbiting at 30°/s."),
+        new("camera", "1.10.5", "Implementing a camera", "CameraExample", () => new CameraExample(), [0, 30, 60],
+            "A free-look camera: start at (0,0,10) facing the head; scripted, drag right to turn 10°, then hold W for 60 frames and walk past it.",
+            Keys: CameraKeys, Script: WalkPastTheHead),
+        new("halfspace-culling", "1.10.5.1", "Halfspace Culling", "Camera plane test", () => new HalfspaceCullingExample(), [60, 90],
+            "The head is drawn only while its centre is in front of the plane through the camera: after walking past it, it is culled.",
+            Keys: CameraKeys, Script: WalkPastTheHead),
+        new("frustum-culling", "1.10.5.2", "Frustum Culling", "25 heads against the view frustum", () => new FrustumCullingExample(), [0, 60, 90],
+            "25 heads, each drawn only when its bounding sphere is inside the six frustum planes; the console reports how many are culled.",
+            Keys: CameraKeys + ", P point/sphere test", Script: WalkPastTheHead),
     ];
 }
