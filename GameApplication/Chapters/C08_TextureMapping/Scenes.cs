@@ -12,6 +12,10 @@ public static class Scenes
 
     public static IEnumerable<SceneInfo> All =>
     [
+        new("texture-objects", "1.8.4", "Texture Binding", "Texture objects, binding and deleting", () => new TextureObjects(), [0],
+            "LoadGLTexture in Initialize, bind before drawing, DeleteTexture in Shutdown: taxi (Nearest), checkerboard (Linear), the taxi modulated by blue, and a quad with texture 0 bound showing its vertex colour."),
+        new("texture-filters", "1.8.6", "Min & Mag Filters", "Nearest and Linear side by side", () => new TextureFilters(), [0],
+            "Left Nearest, right Linear; top: the taxi's cab magnified (square texels vs blur); bottom: the checkerboard minified (broken pattern vs softer aliasing)."),
         Planes("textured-planes-1-grid", TexturedPlanesStage.Grid, "Textured planes S1: the grid",
             "The solid grid from (-7,5,-7), drawn without depth test: the diamond floor with the axes at the centre."),
         Planes("textured-planes-2-white-quad", TexturedPlanesStage.WhiteQuad, "Textured planes S2: a white quad",
@@ -28,14 +32,22 @@ public static class Scenes
             "On your own: draw the nearer house first; its transparent texels still write depth and cut the far house off.", exercise: true),
         Planes("textured-planes-8-sorted", TexturedPlanesStage.Sorted, "Textured planes: sorted far to near",
             "The fix for S7 for any camera: sort the transparent houses by distance to the camera and draw the furthest first."),
+        new("mipmap-checkerboard", "1.8.10", "Mip Mapping", "Without and with mipmaps", () => new Mipmapping(), [0],
+            "A checkerboard floor receding to the horizon: left without mipmaps (moiré and noise far away), right LinearMipmapLinear with GL.GenerateMipmap (fades smoothly to grey)."),
         Planes("textured-planes-mipmapped", TexturedPlanesStage.Mipmapped, "Textured planes with mipmaps",
             "Follow along: LinearMipmapLinear and GL.GenerateMipmap on the taxi and houses textures.", exercise: true,
             section: "1.8.10", sectionTitle: "Mip Mapping"),
+        new("texture-wrap-modes", "1.8.11", "Texture Parameters", "Wrap modes with UVs -2..2", () => new WrapModes(), [0],
+            "The taxi with UVs from -2 to 2 under Repeat (4x4 tiles), MirroredRepeat (flipped tiles), ClampToEdge (smeared edges) and ClampToBorder (orange border)."),
         Planes("textured-planes-repeat", TexturedPlanesStage.Repeat, "Textured planes: repeat the taxi",
             "On your own: taxi UVs from -2 to 2 with Repeat on S and T tile the picture 4x4; the houses are unchanged.", exercise: true,
             section: "1.8.11", sectionTitle: "Texture Parameters"),
         Planes("textured-planes-ui", TexturedPlanesStage.UI, "Implementing a simple UI",
             "On your own: RenderWorld, clear depth, pixel-perfect ortho, then the atlas's health bar top-left and Home, Help, FB anchored bottom-right.", exercise: true,
             section: "1.8.12.1", sectionTitle: "Implementing a simple UI"),
+        new("sorting-unsorted", "1.8.13", "Sorting Objects", "Transparent objects in tree order", () => new SortingObjects(sorted: false), [0, 240],
+            "The scene graph's two passes without sorting: seen from the left (frame 0) nearer huts are drawn first and cut into the ones behind; from the right (frame 240) tree order happens to be far to near."),
+        new("sorting-sorted", "1.8.13", "Sorting Objects", "Transparent objects sorted far to near", () => new SortingObjects(sorted: true), [0, 240],
+            "Opaque pass, then the transparent render commands bubble-sorted by distance to the camera (from the inverse view matrix), furthest first: correct from both sides."),
     ];
 }
