@@ -1,8 +1,30 @@
 using GameFramework;
+using OpenTK.Graphics.OpenGL;
 
 namespace GameApplication.Chapters.C07_BlendingAndFog;
 
 public static class Scenes
 {
-    public static IEnumerable<SceneInfo> All => [];
+    public static IEnumerable<SceneInfo> All =>
+    [
+        new("blend-basics", "1.7.1", "Blending", "Source over destination", () => new BlendBasics(), [0],
+            "SrcAlpha, OneMinusSrcAlpha: 50% blue over red gives (0.5, 0, 0.5); blue of alpha 0 to 1 across a red bar."),
+        new("blend-practice-opaque", "1.7.1.1", "Challenge", "Blend practice: the lit spheres", () => new BlendPractice(BlendPracticeVersion.Opaque), [0],
+            "Challenge: a solid grid and three lit opaque spheres (green far, blue left, red near) from (0,2,-7); then make blue 25% and red 50% transparent.",
+            IsExercise: true),
+        new("blend-practice-blended", "1.7.1.2", "Solution", "Blend practice: blended", () => new BlendPractice(BlendPracticeVersion.Blended), [0],
+            "Blending on, GL.Color4 alphas 1, 0.25, 0.5, drawn far to near: green opaque, blue pale, red translucent over both.",
+            IsExercise: true),
+        new("blend-practice-messed-up", "1.7.1.2", "Solution", "Blend practice: mess it up", () => new BlendPractice(BlendPracticeVersion.MessedUp), [0],
+            "Mess it up: draw red, blue, green. Red blends only with the sky and floor, and its depth cuts blue and green off behind it.",
+            IsExercise: true),
+        new("blend-intersecting", "1.7.1.3", "Issues", "Intersecting transparent planes", () => new IntersectingAlpha(), [0],
+            "Two crossing translucent planes: whichever is drawn first hides the part of the other behind it; no order of whole planes is right."),
+        new("fog-linear", "1.7.2", "Fog", "Linear fog", () => new FogScene(FogMode.Linear), [0],
+            "FogMode Linear, start 5, end 35, CadetBlue: a row of cubes fades evenly into the sky between 5 and 35 units from the eye."),
+        new("fog-exp", "1.7.2", "Fog", "Exponential fog", () => new FogScene(FogMode.Exp), [0],
+            "FogMode Exp, density 0.06: f = e^(-0.06 z), fog starts at the eye and thickens ever more slowly."),
+        new("fog-exp2", "1.7.2", "Fog", "Squared exponential fog", () => new FogScene(FogMode.Exp2), [0],
+            "FogMode Exp2, density 0.05: f = e^(-(0.05 z)^2), clear near the camera, then a fast fade."),
+    ];
 }
