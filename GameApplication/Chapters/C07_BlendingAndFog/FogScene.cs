@@ -29,6 +29,12 @@ public sealed class FogScene(FogMode mode) : Game
         GL.Enable(EnableCap.ColorMaterial);
         GL.ColorMaterial(MaterialFace.FrontAndBack, ColorMaterialParameter.AmbientAndDiffuse);
 
+        SetFog(mode);
+    }
+
+    /// <summary>Turns fog on with this scene's colour and the mode's parameters.</summary>
+    public static void SetFog(FogMode mode)
+    {
         GL.Enable(EnableCap.Fog);
         GL.Fog(FogParameter.FogMode, (int)mode);
         GL.Fog(FogParameter.FogColor, FogColor);
@@ -48,6 +54,15 @@ public sealed class FogScene(FogMode mode) : Game
                 throw new ArgumentException($"fog mode {mode} is not Linear, Exp or Exp2", nameof(mode));
         }
     }
+
+    /// <summary>The fog factor f at eye distance <paramref name="z"/> (1 = no fog); colour = f·C + (1 − f)·fog.</summary>
+    public static float FogFactor(FogMode mode, float z) => Math.Clamp(mode switch
+    {
+        FogMode.Linear => (LinearEnd - z) / (LinearEnd - LinearStart),
+        FogMode.Exp => MathF.Exp(-ExpDensity * z),
+        FogMode.Exp2 => MathF.Exp(-(Exp2Density * z) * (Exp2Density * z)),
+        _ => throw new ArgumentException($"fog mode {mode} is not Linear, Exp or Exp2", nameof(mode)),
+    }, 0f, 1f);
 
     public override void Resize(int width, int height)
     {
