@@ -1,0 +1,51 @@
+using GameApplication.Chapters.C08_TextureMapping;
+using GameFramework;
+using Math_Implementation;
+
+namespace GameApplication.Chapters.C09_Particles;
+
+/// <summary>
+/// 1.9.2.3 Snow Example: the textured-planes scene with its UI (1.8.12), and a snowstorm of up to 5000
+/// flakes in the 10x10x10 box from the origin, drawn after the world and before the UI. It takes about
+/// six seconds for the snow to reach the ground and fill the box.
+/// </summary>
+public class SnowExample : Game
+{
+    readonly TexturedPlanesWorld world = new(TexturedPlanesStage.UI);
+    SnowstormParticleSystem snow = null!;
+
+    public SnowstormParticleSystem Snow => snow;
+
+    public override void Initialize()
+    {
+        TextureManager.Instance.Initialize();
+        world.Initialize();
+        snow = new SnowstormParticleSystem(5000, new Vector3(0f, 0f, 0f), new Vector3(10f, 10f, 10f));
+    }
+
+    public override void Resize(int width, int height)
+    {
+        base.Resize(width, height);
+        TexturedPlanesWorld.SetProjection(width, height);
+    }
+
+    public override void Update(float dTime)
+    {
+        snow.Update(dTime);
+    }
+
+    public override void Render()
+    {
+        TexturedPlanesWorld.LoadView();
+        world.RenderWorld();
+        snow.Render();
+        world.RenderUI(Width, Height);
+    }
+
+    public override void Shutdown()
+    {
+        snow.Shutdown();
+        world.Shutdown();
+        TextureManager.Instance.Shutdown();
+    }
+}
