@@ -26,6 +26,9 @@ public sealed class MainGameWindow : GameWindow
 
     readonly HashSet<Key> keysHeld = [];
     readonly HashSet<MouseButton> buttonsHeld = [];
+    // Pressed since the last update, so a tap released before the update still counts once.
+    readonly HashSet<Key> keysTapped = [];
+    readonly HashSet<MouseButton> buttonsTapped = [];
     int mouseX, mouseY;
     int sceneIndex;
     SceneDriver? driver;
@@ -40,9 +43,9 @@ public sealed class MainGameWindow : GameWindow
         UpdateFrame += (_, e) => UpdateScene((float)e.Time);
         RenderFrame += (_, _) => { RenderScene(); SwapBuffers(); };
         Unload += (_, _) => StopScene();
-        KeyDown += (_, e) => keysHeld.Add(e.Key);
+        KeyDown += (_, e) => { keysHeld.Add(e.Key); keysTapped.Add(e.Key); };
         KeyUp += (_, e) => keysHeld.Remove(e.Key);
-        MouseDown += (_, e) => buttonsHeld.Add(e.Button);
+        MouseDown += (_, e) => { buttonsHeld.Add(e.Button); buttonsTapped.Add(e.Button); };
         MouseUp += (_, e) => buttonsHeld.Remove(e.Button);
         MouseMove += (_, e) => (mouseX, mouseY) = (e.X, e.Y);
     }
@@ -131,7 +134,11 @@ public sealed class MainGameWindow : GameWindow
     {
         var frame = new InputFrame { MouseX = mouseX, MouseY = mouseY };
         frame.Keys.UnionWith(keysHeld);
+        frame.Keys.UnionWith(keysTapped);
         frame.Buttons.UnionWith(buttonsHeld);
+        frame.Buttons.UnionWith(buttonsTapped);
+        keysTapped.Clear();
+        buttonsTapped.Clear();
         return frame;
     }
 
