@@ -46,7 +46,13 @@ public class OBJModel
         var data = new float[numVerts + numNormals + numUvs];
         mesh.Positions.CopyTo(data, 0);
         mesh.Normals.CopyTo(data, numVerts);
-        mesh.TexCoords.CopyTo(data, numVerts + numNormals);
+        // OBJ's v runs up from the image's bottom edge; our textures have the image's top row at t = 0
+        // (TexCoord2(0, 0) is the top-left, as in the book), so the picture needs t = 1 - v.
+        for (int i = 0; i < numUvs; i += 2)
+        {
+            data[numVerts + numNormals + i] = mesh.TexCoords[i];
+            data[numVerts + numNormals + i + 1] = 1.0f - mesh.TexCoords[i + 1];
+        }
 
         vertexBuffer = GL.GenBuffer();
         GL.BindBuffer(BufferTarget.ArrayBuffer, vertexBuffer);

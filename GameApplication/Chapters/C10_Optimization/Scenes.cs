@@ -22,6 +22,8 @@ public static class Scenes
             IsExercise: true),
         new("obj-model", "1.10.3.2", "Test it", "OBJLoadingExample", () => new OBJLoadingExample(), [0, 180, 360],
             "The project's stand-in for the book's monkey, read from Assets/Meshes/test_object.obj into one VBO, lit green, the camera orbiting at 30°/s."),
+        new("textured-model", "1.10.4.4", "Sample Usage", "TexturedModel", () => new TexturedModelExample(), [0, 60],
+            "Two TexturedModels of one textured OBJ cube (quads, v/vt/vn) with the taxi texture: MeshManager and TextureManager each hold one copy with two references."),
         new("camera", "1.10.5", "Implementing a camera", "CameraExample", () => new CameraExample(), [0, 30, 60],
             "A free-look camera: start at (0,0,10) facing the head; scripted, drag right to turn 10°, then hold W for 60 frames and walk past it.",
             Keys: CameraKeys, Script: WalkPastTheHead),
