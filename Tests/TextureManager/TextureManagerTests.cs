@@ -129,6 +129,26 @@ public sealed class TextureManagerTests
     }
 
     [Test]
+    public void ALargeImageLoadsWithAWarning()
+    {
+        int h = manager.LoadTexture(WritePng("wide.png", 4096, 2));
+        Assert.That(warnings.ToString(), Does.Contain("wide.png").And.Contain("larger than 2048"));
+        Assert.That(manager.GetTextureWidth(h), Is.EqualTo(4096));
+        GLCheck.ThrowIfError("large upload");
+    }
+
+    [Test]
+    public void AnImageBeyondTheMaximumTextureSizeIsAUserError()
+    {
+        GL.GetInteger(GetPName.MaxTextureSize, out int max);
+        var path = WritePng("too_wide.png", max + 1, 1);
+        Assert.That(() => manager.LoadTexture(path),
+            Throws.TypeOf<UserError>().With.Message.Contains("too_wide.png").And.Message.Contains("maximum texture size"));
+        Assert.That(manager.LoadedCount, Is.Zero);
+        GLCheck.ThrowIfError("refused upload");
+    }
+
+    [Test]
     public void AMissingFileIsAUserErrorNamingIt()
     {
         Assert.That(() => manager.LoadTexture("Assets/no_such_texture.png"),
