@@ -7,20 +7,24 @@ namespace Tests.MathTests;
 static class MathAssert
 {
     /// <summary>Each element equal within <paramref name="tolerance"/> · max(1, |expected|).</summary>
-    public static void Elements(float[] expected, float[] actual, float tolerance, string what)
+    public static void Elements(float[] expected, float[] actual, float tolerance, string what) =>
+        Elements(expected, actual, tolerance, () => what);
+
+    static void Elements(float[] expected, float[] actual, float tolerance, Func<string> what)
     {
         Assert.That(actual, Has.Length.EqualTo(expected.Length), what);
         for (int i = 0; i < expected.Length; i++)
         {
             float allowed = tolerance * MathF.Max(1f, MathF.Abs(expected[i]));
+            if (MathF.Abs(actual[i] - expected[i]) <= allowed) continue; // messages are built only for failures
             Assert.That(actual[i], Is.EqualTo(expected[i]).Within(allowed),
-                $"{what}: element {i} differs\nexpected {Format(expected)}\nactual   {Format(actual)}");
+                $"{what()}: element {i} differs\nexpected {Format(expected)}\nactual   {Format(actual)}");
         }
     }
 
     /// <summary>Compares row-major element arrays (<see cref="Matrix4.Matrix"/>).</summary>
     public static void Matrix(Matrix4 expected, Matrix4 actual, float tolerance, string what) =>
-        Elements(expected.Matrix, actual.Matrix, tolerance, what + $"\nexpected\n{expected}\nactual\n{actual}\n");
+        Elements(expected.Matrix, actual.Matrix, tolerance, () => what + $"\nexpected\n{expected}\nactual\n{actual}\n");
 
     /// <summary>Compares with a matrix written as its four rows.</summary>
     public static void Rows(float[,] expectedRows, Matrix4 actual, float tolerance, string what)
