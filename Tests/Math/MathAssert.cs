@@ -1,4 +1,3 @@
-using NUnit.Framework;
 using Math_Implementation;
 
 namespace Tests.MathTests;

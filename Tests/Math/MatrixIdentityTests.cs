@@ -1,5 +1,4 @@
 using Math_Implementation;
-using NUnit.Framework;
 
 namespace Tests.MathTests;
 

@@ -1,6 +1,5 @@
 using GameFramework.Hosting;
 using Math_Implementation;
-using NUnit.Framework;
 using OpenTK.Graphics.OpenGL;
 
 namespace Tests.MathTests;
