@@ -45,6 +45,9 @@ public sealed class Matrix4
         Matrix = (float[])rowMajor.Clone();
     }
 
+    /// <summary>Takes ownership of an array built here (no copy).</summary>
+    Matrix4(float[] owned, bool _) => Matrix = owned;
+
     /// <summary>A deep copy (the matrix stack's Push needs one: a Matrix4 is a class holding an array).</summary>
     public Matrix4(Matrix4 other) : this(other?.Matrix ?? throw new ArgumentNullException(nameof(other))) { }
 
@@ -97,7 +100,7 @@ public sealed class Matrix4
                 for (int k = 0; k < 4; k++) sum += (double)a.Matrix[i * 4 + k] * b.Matrix[k * 4 + j];
                 r[i * 4 + j] = (float)sum;
             }
-        return new Matrix4(r);
+        return new Matrix4(r, true);
     }
 
     public static Matrix4 operator *(Matrix4 a, Matrix4 b) => Multiply(a, b);
@@ -163,7 +166,7 @@ public sealed class Matrix4
             throw new ArgumentException($"the matrix is singular (determinant {det}) and has no inverse:\n{m}", nameof(m));
         var r = new float[16];
         for (int i = 0; i < 16; i++) r[i] = (float)(adj[i] / det);
-        return new Matrix4(r);
+        return new Matrix4(r, true);
     }
 
     /// <summary>The adjugate (transposed cofactor matrix, row-major) and the determinant, via 2x2 minors.</summary>

@@ -189,4 +189,15 @@ public class ReferenceMatrixTests
                 { 0, 0, 0, 1 },
             }, Matrix4.LookAt(new Vector3(-5, 5, -2), Vector3.Zero, Up), Tol, "LookAt((-5,5,-2), 0, up)");
     }
+
+    [Test]
+    public void WorkedExampleOfDocsMath()
+    {
+        // docs/math.md, "Worked example": MatrixDemo1's cube, model = T(-2,1,3) · Rx(45) · S(0.5).
+        Matrix4 model = Matrix4.Translate(new Vector3(-2, 1, 3)) * Matrix4.AngleAxis(45, 1, 0, 0) * Matrix4.Scale(new Vector3(0.5f, 0.5f, 0.5f));
+        const float h = 0.35355339f; // 0.5 · cos 45° = 0.5 · sin 45°
+        MathAssert.Elements([0.5f, 0, 0, -2, 0, h, -h, 1, 0, h, h, 3, 0, 0, 0, 1], model.Matrix, Tol, "row-major Matrix");
+        MathAssert.Elements([0.5f, 0, 0, 0, 0, h, h, 0, 0, -h, h, 0, -2, 1, 3, 1], model.OpenGL, Tol, "column-major OpenGL");
+        MathAssert.Vector(new Vector3(-1.5f, 1f, 3.70710678f), Matrix4.MultiplyPoint(model, new Vector3(1, 1, 1)), Tol, "corner (1,1,1)");
+    }
 }
