@@ -1,0 +1,47 @@
+using GameFramework;
+using OpenTK.Graphics.OpenGL;
+
+namespace GameApplication.Chapters.C04_StatesAndPrimitives;
+
+/// <summary>
+/// 1.4.2 Errors and Hints. A bad value sets GL's error flag and the call does nothing; no exception is
+/// thrown. Initialize makes two mistakes on purpose, then reads the flag until it says NoError (it is
+/// sticky) and prints what it found. Render asks for the nicest line smoothing and draws a fan of
+/// smoothed lines; whether the hint changes anything is up to the implementation.
+/// </summary>
+public sealed class ErrorsAndHints : Game
+{
+    /// <summary>The errors Initialize found, in the order GL reported them.</summary>
+    public List<ErrorCode> Found { get; } = [];
+
+    public override void Initialize()
+    {
+        GL.LineWidth(0.0f);                 // a width must be positive: InvalidValue
+        GL.Begin(PrimitiveType.Points);
+        GL.Enable(EnableCap.CullFace);      // not allowed between Begin and End: InvalidOperation
+        GL.End();
+
+        for (ErrorCode error = GL.GetError(); error != ErrorCode.NoError; error = GL.GetError())
+        {
+            Found.Add(error);
+            Console.WriteLine($"GL error: {error}");
+        }
+
+        GL.Hint(HintTarget.LineSmoothHint, HintMode.Nicest); // a few smooth lines: ask for quality
+        Console.WriteLine($"line smooth hint: {(HintMode)GL.GetInteger(GetPName.LineSmoothHint)}");
+    }
+
+    public override void Render()
+    {
+        GL.Enable(EnableCap.LineSmooth);
+        GL.Begin(PrimitiveType.Lines);
+        for (int i = 0; i < 8; ++i)
+        {
+            double angle = i * Math.PI / 8.0;
+            GL.Vertex3(0.0f, -0.8f, 0.0f);
+            GL.Vertex3(0.9f * (float)Math.Cos(angle), -0.8f + 1.5f * (float)Math.Sin(angle), 0.0f);
+        }
+        GL.End();
+        GL.Disable(EnableCap.LineSmooth);
+    }
+}
