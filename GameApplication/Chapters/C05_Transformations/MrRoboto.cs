@@ -1,0 +1,140 @@
+using OpenTK.Graphics.OpenGL;
+
+namespace GameApplication.Chapters.C05_Transformations;
+
+/// <summary>How Mr.Roboto's limbs turn: not at all, about the limb's centre ("rotating at the elbow"), or about its top.</summary>
+public enum RobotJoints { None, Centre, Pivot }
+
+/// <summary>
+/// 1.5.9 Mr.Roboto: eight coloured cubes made into a robot with the matrix stack. The whole robot is one
+/// Push/Translate; each part is a Push, Translate, Scale, DrawCube, Pop. The feet are pushed inside their
+/// leg's Push, so they move with the leg (and live in its scaled space). The limbs swing ±20° at
+/// 50°/s, left arm with right leg, right arm with left leg. With <see cref="RobotJoints.Pivot"/> each
+/// limb turns about its top (shoulder, hip): translate its top to the origin, rotate, translate back.
+/// Perspective 60°, near 0.01, far 1000; camera at (10, 5, 15) looking at the origin.
+/// </summary>
+public class MrRoboto(RobotJoints joints = RobotJoints.Pivot) : MatrixScene
+{
+    protected Grid grid = null!;
+
+    protected float leftArmRot = -15.0f, leftArmDir = 1.0f;
+    protected float rightArmRot = 15.0f, rightArmDir = -1.0f;
+    protected float leftLegRot = 15.0f, leftLegDir = -1.0f;
+    protected float rightLegRot = -15.0f, rightLegDir = 1.0f;
+
+    protected RobotJoints Joints => joints;
+
+    public float LeftArmRot => leftArmRot;
+    public float RightArmRot => rightArmRot;
+    public float LeftLegRot => leftLegRot;
+    public float RightLegRot => rightLegRot;
+
+    public override void Initialize()
+    {
+        grid = new Grid();
+        GL.Enable(EnableCap.DepthTest); // THIS CALL IS NEEDED: the cubes overlap in depth
+    }
+
+    public override void Update(float dTime)
+    {
+        if (joints == RobotJoints.None) return;
+        Swing(ref leftArmRot, ref leftArmDir, dTime);
+        Swing(ref rightArmRot, ref rightArmDir, dTime);
+        Swing(ref leftLegRot, ref leftLegDir, dTime);
+        Swing(ref rightLegRot, ref rightLegDir, dTime);
+    }
+
+    // 50 degrees a second; past ±20 the limb is clamped to ±20 and turns round.
+    static void Swing(ref float rot, ref float dir, float dTime)
+    {
+        rot += 50.0f * dTime * dir;
+        if (rot > 20.0f || rot < -20.0f)
+        {
+            rot = rot < 0.0f ? -20.0f : 20.0f;
+            dir *= -1.0f;
+        }
+    }
+
+    public override void Render()
+    {
+        GL.Viewport(0, 0, Width, Height);
+        SetProjection();
+        SetView();
+        grid.Render();
+        DrawRobot(-1.0f, 1.0f, 0.0f);
+    }
+
+    protected virtual void SetProjection()
+    {
+        GL.MatrixMode(MatrixMode.Projection);
+        GL.LoadIdentity();
+        Perspective(60.0f, (float)Width / (float)Height, 0.01f, 1000.0f);
+    }
+
+    protected virtual void SetView()
+    {
+        GL.MatrixMode(MatrixMode.Modelview);
+        GL.LoadIdentity();
+        LookAt(10.0f, 5.0f, 15.0f, 0.0f, 0.0f, 0.0f, 0.0f, 1.0f, 0.0f);
+    }
+
+    void DrawRobot(float x, float y, float z)
+    {
+        GL.PushMatrix();
+        GL.Translate(x, y, z);
+
+        GL.Color3(1.0f, 0.0f, 0.0f); // head
+        GL.PushMatrix();
+        GL.Translate(1.0f, 4.0f, 0.0f);
+        GL.Scale(0.5f, 0.5f, 0.5f);
+        DrawCube();
+        GL.PopMatrix();
+
+        GL.Color3(0.0f, 1.0f, 0.0f); // body
+        GL.PushMatrix();
+        GL.Translate(1.0f, 2.5f, 0.0f);
+        GL.Scale(0.75f, 1.0f, 0.5f);
+        DrawCube();
+        GL.PopMatrix();
+
+        GL.Color3(0.0f, 0.0f, 1.0f); // left arm
+        DrawLimb(0.0f, 2.25f, leftArmRot, foot: false);
+        GL.Color3(1.0f, 0.0f, 1.0f); // right arm
+        DrawLimb(2.0f, 2.25f, rightArmRot, foot: false);
+        GL.Color3(1.0f, 1.0f, 0.0f); // left leg and foot
+        DrawLimb(0.5f, 0.5f, leftLegRot, foot: true);
+        GL.Color3(0.0f, 1.0f, 1.0f); // right leg and foot, "baby blue"
+        DrawLimb(1.5f, 0.5f, rightLegRot, foot: true);
+
+        GL.PopMatrix();
+    }
+
+    void DrawLimb(float x, float y, float rotation, bool foot)
+    {
+        GL.PushMatrix();
+        GL.Translate(x, y, 0.0f);
+        if (joints == RobotJoints.Centre)
+        {
+            GL.Rotate(rotation, 1.0f, 0.0f, 0.0f);
+        }
+        else if (joints == RobotJoints.Pivot)
+        {
+            GL.Translate(0.0f, 1.0f, 0.0f);  // UnPivot: put the top back
+            GL.Rotate(rotation, 1.0f, 0.0f, 0.0f);
+            GL.Translate(0.0f, -1.0f, 0.0f); // Pivot: the limb's top (y = +1 of the cube) to the origin
+        }
+        GL.Scale(0.25f, 1.0f, 0.25f);
+        DrawCube();
+
+        if (foot)
+        {
+            // Still inside the leg's Push: the foot is relative to the (scaled) leg.
+            GL.PushMatrix();
+            GL.Translate(0.0f, -1.0f, 1.0f);
+            GL.Scale(1.0f, 0.25f, 2.0f);
+            DrawCube();
+            GL.PopMatrix();
+        }
+        GL.PopMatrix();
+    }
+}
