@@ -5,8 +5,8 @@ namespace GameApplication.Chapters.C04_StatesAndPrimitives;
 
 /// <summary>
 /// 1.4.2 Errors and Hints. A bad value sets GL's error flag and the call does nothing; no exception is
-/// thrown. Initialize makes two mistakes on purpose, then reads the flag until it says NoError (it is
-/// sticky) and prints what it found. Render asks for the nicest line smoothing and draws a fan of
+/// thrown. Initialize makes two mistakes on purpose and after each reads the flag until it says NoError
+/// (it is sticky) and prints what it found. Render asks for the nicest line smoothing and draws a fan of
 /// smoothed lines; whether the hint changes anything is up to the implementation.
 /// </summary>
 public sealed class ErrorsAndHints : Game
@@ -17,18 +17,26 @@ public sealed class ErrorsAndHints : Game
     public override void Initialize()
     {
         GL.LineWidth(0.0f);                 // a width must be positive: InvalidValue
+        ReadErrors("LineWidth(0)");
+
         GL.Begin(PrimitiveType.Points);
         GL.Enable(EnableCap.CullFace);      // not allowed between Begin and End: InvalidOperation
         GL.End();
-
-        for (ErrorCode error = GL.GetError(); error != ErrorCode.NoError; error = GL.GetError())
-        {
-            Found.Add(error);
-            Console.WriteLine($"GL error: {error}");
-        }
+        ReadErrors("Enable inside Begin/End");
 
         GL.Hint(HintTarget.LineSmoothHint, HintMode.Nicest); // a few smooth lines: ask for quality
         Console.WriteLine($"line smooth hint: {(HintMode)GL.GetInteger(GetPName.LineSmoothHint)}");
+    }
+
+    // The flag is sticky, and while it is set GL may drop later errors: read it after each suspect call,
+    // until it says NoError.
+    void ReadErrors(string what)
+    {
+        for (ErrorCode error = GL.GetError(); error != ErrorCode.NoError; error = GL.GetError())
+        {
+            Found.Add(error);
+            Console.WriteLine($"GL error after {what}: {error}");
+        }
     }
 
     public override void Render()

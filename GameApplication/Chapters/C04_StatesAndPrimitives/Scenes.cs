@@ -27,7 +27,7 @@ public static class Scenes
         new("lines-stipple-kept", "1.4.6", "Lines", "Stipple left enabled", () => new LinesStipple(disableStipple: false), [0],
             "The lines ramp with the closing Disable(LineStipple) taken out: state persists, so from the second frame in a window the left column is dashed too."),
         new("stipple-pattern", "1.4.6", "Lines", "Stipple 0xFAFA", () => new StipplePattern(), [0],
-            "LineStipple(2, 0xFAFA): bits read low first, each twice, give a 32-pixel dash-dot: 2 off, 2 on, 2 off, 10 on."),
+            "LineStipple(2, 0xFAFA): bits read low first, each twice: a 16-pixel dash-dot, 2 off, 2 on, 2 off, 10 on, twice in each 32-pixel pattern."),
         new("polygon-modes", "1.4.7", "Polygons", "Five squares, five polygon modes", () => new PolygonModes(), [0],
             "Exercise: draw five squares with Begin(Polygon), giving each a different mode: Front Line, Back Point, FrontAndBack Fill, Back Line, FrontAndBack Line. See how the rendering changes. Reference: counter-clockwise squares show outline, outline, filled, filled, outline because modes accumulate per face.",
             IsExercise: true),

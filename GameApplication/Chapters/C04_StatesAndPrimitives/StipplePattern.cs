@@ -5,8 +5,9 @@ namespace GameApplication.Chapters.C04_StatesAndPrimitives;
 
 /// <summary>
 /// 1.4.6 Lines, stipple: "alternating dashes and dots". 0xFAFA is 1111 1010 1111 1010; GL reads the low
-/// bit first, so the line draws 0101 1111 0101 1111, each bit twice (factor 2): a 32-pixel period of
-/// 2 off, 2 on, 2 off, 10 on. The pattern and factor are read back with GetInteger and printed.
+/// bit first, so the line draws 0101 1111 0101 1111, each bit twice (factor 2): the 32-pixel pattern
+/// is a 16-pixel dash-dot twice over, 2 off, 2 on, 2 off, 10 on.
+/// <see cref="QueryStipple"/> reads the factor and pattern back with GetInteger, as the book does.
 /// </summary>
 public sealed class StipplePattern : Game
 {

@@ -1,0 +1,61 @@
+using GameApplication;
+using GameFramework.Imaging;
+using Tests.Support;
+
+namespace Tests.Chapter05;
+
+/// <summary>
+/// Every "-custom" scene (our Matrix4 / MatrixStack) renders the same picture as its twin made with GL's
+/// own matrix calls, at frames 0, 30 and 90. Float rounding differs between our maths and Mesa's, so a
+/// few edge pixels may flip; the tolerance allows 0.2% of the pixels.
+/// </summary>
+public class TwinTests
+{
+    public static readonly Dictionary<string, string> Twins = new()
+    {
+        ["matrix-demo-custom"] = "matrix-demo",
+        ["mr-roboto-ortho-custom"] = "mr-roboto-ortho",
+        ["mr-roboto-lookat-custom"] = "mr-roboto",
+        ["mr-roboto-custom"] = "mr-roboto",
+        ["own-stack-custom"] = "own-stack",
+        ["solar-system-custom"] = "solar-system",
+    };
+
+    public static IEnumerable<TestCaseData> Cases() =>
+        from pair in Twins
+        from frame in new[] { 0, 30, 90 }
+        select new TestCaseData(pair.Key, pair.Value, frame).SetName($"Twin({pair.Key} = {pair.Value}, frame {frame})");
+
+    [TestCaseSource(nameof(Cases))]
+    public void CustomMatricesRenderLikeGLMatrices(string customId, string glId, int frame)
+    {
+        var custom = TestRender.Frame(customId, frame);
+        var gl = TestRender.Frame(glId, frame);
+        var diff = ImageDiff.Compare(gl, custom, channelTolerance: 2);
+        Assert.That(ImageDiff.Passes(diff, maxFraction: 0.002), Is.True, $"{customId} vs {glId} at frame {frame}: {diff.Describe()}");
+    }
+
+    [Test]
+    public void EveryCustomSceneHasATwin()
+    {
+        var customs = SceneCatalog.All.Where(s => s.Id.EndsWith("-custom")).Select(s => s.Id).ToList();
+        Assert.That(customs, Is.EquivalentTo(Twins.Keys));
+        var ids = SceneCatalog.All.Select(s => s.Id).ToHashSet();
+        Assert.That(Twins.Values.Where(id => !ids.Contains(id)), Is.Empty, "twins that are not in the catalogue");
+    }
+
+    [Test]
+    public void TwinsAreNotBlankFrames()
+    {
+        // Equality would hold trivially for two empty frames: each twin draws its scene.
+        foreach (var id in Twins.Values.Distinct())
+        {
+            var image = TestRender.Frame(id, 0);
+            int drawn = 0;
+            for (int y = 0; y < image.Height; y++)
+                for (int x = 0; x < image.Width; x++)
+                    if (image[x, y] != (95, 158, 160, 255)) drawn++;
+            Assert.That(drawn, Is.GreaterThan(1000), id);
+        }
+    }
+}
