@@ -155,6 +155,18 @@ public class GLStateTests
         Assert.That(errors[0], Is.EqualTo(ErrorCode.InvalidEnum));
     }
 
+    [Test]
+    public void WhileTheFlagIsSetALaterErrorIsNotRecorded()
+    {
+        // GL may keep one flag per kind of error; Mesa keeps a single one. Hence errors-and-hints reads
+        // the flag after each suspect call.
+        GL.LineWidth(0.0f);
+        GL.Begin(PrimitiveType.Points);
+        GL.Enable(EnableCap.CullFace);
+        GL.End();
+        Assert.That(DrainErrors(), Is.EqualTo(new[] { ErrorCode.InvalidValue }));
+    }
+
     [TestCase(0.0f)]
     [TestCase(-2.0f)]
     public void ANonPositiveSizeIsAnInvalidValue(float size)
