@@ -262,4 +262,48 @@ public class ProbeTests
         Assert.That(at0, Is.Not.EqualTo(at90));
         Pixels.AssertColor(TestRender.Frame("solar-system", 90), at90.X, at90.Y, Green, message: "planet 1 moved on");
     }
+    static (int Width, int Height) Extent(RgbaImage image, (int R, int G, int B) colour)
+    {
+        int x0 = int.MaxValue, x1 = -1, y0 = int.MaxValue, y1 = -1;
+        for (int y = 0; y < image.Height; y++)
+            for (int x = 0; x < image.Width; x++)
+                if (Pixels.AnyNear(image, x, y, 0, colour))
+                {
+                    x0 = Math.Min(x0, x); x1 = Math.Max(x1, x); y0 = Math.Min(y0, y); y1 = Math.Max(y1, y);
+                }
+        return (x1 - x0 + 1, y1 - y0 + 1);
+    }
+
+    [Test]
+    public void OrthoWithoutTheAspectStretchesByTheWindowShape()
+    {
+        var corrected = TestRender.Frame("ortho-aspect", 0);
+        var stretched = TestRender.Frame("ortho-aspect", 30);
+        float aspect = (float)W / H;
+        var pv = Matrix4.Ortho(-10 * aspect, 10 * aspect, -10, 10, -100, 100) * Matrix4.LookAt(new Vector3(0.5f, 0.5f, 0.5f), Origin, Up);
+        AssertAt(corrected, pv, new Vector3(0, 1, 0), Red, "top of the cube");
+        var (w0, h0) = Extent(corrected, Red);
+        var (w1, h1) = Extent(stretched, Red);
+        Assert.That(h1, Is.EqualTo(h0).Within(1), "same height");
+        Assert.That((float)w1 / w0, Is.EqualTo(aspect).Within(0.05f), "wider by width / height");
+        // With the aspect, the cube seen along its diagonal is as wide as 2·sqrt(2) units: 2.83 / 20 of the height.
+        Assert.That(w0, Is.EqualTo(2 * MathF.Sqrt(2) / 20 * H).Within(2));
+    }
+
+    [Test]
+    public void PixelPerfectSquareCoversExactlyPixelsFourToSeven()
+    {
+        var image = TestRender.Frame("pixel-perfect", 0);
+        for (int y = 2; y < 10; y++)
+            for (int x = 2; x < 10; x++)
+            {
+                bool inside = x >= 4 && x <= 7 && y >= 4 && y <= 7;
+                Pixels.AssertColor(image, x, y, inside ? (255, 255, 255) : (95, 158, 160), message: "square 4..7");
+            }
+        for (int x = 19; x < 62; x++)
+            Pixels.AssertColor(image, x, 90, x >= 20 && x < 60 && x % 2 == 0 ? (255, 255, 255) : (95, 158, 160), message: "1-px bars");
+        Pixels.AssertColor(image, 20, 20, (255, 255, 255), message: "rectangle top-left");
+        Pixels.AssertColor(image, 119, 69, (255, 255, 255), message: "rectangle bottom-right");
+        Pixels.AssertColor(image, 120, 69, (95, 158, 160), message: "right of the rectangle");
+    }
 }

@@ -157,7 +157,7 @@ public class TransformationTests
     static readonly string[] Exercises =
     [
         "polygon-modes", "culling", "polygon-smooth",
-        "rotate", "scale-2", "scale-quarter", "box-demo", "matrix-stack", "mr-roboto-elbow", "mr-roboto",
+        "rotate", "scale-2", "scale-quarter", "box-demo", "matrix-stack", "ortho-aspect", "mr-roboto-elbow", "mr-roboto",
         "parent-child", "mr-roboto-custom", "solar-system", "solar-system-custom",
     ];
 

@@ -1,4 +1,5 @@
 using GameFramework;
+using OpenTK.Input;
 
 namespace GameApplication.Chapters.C05_Transformations;
 
@@ -36,8 +37,13 @@ public static class Scenes
             "GL.Ortho(-5, 5, -5, 5, -5, 5): the box demo shrunk to a fifth about the centre, more of the grid inside the depth range, no foreshortening."),
         new("perspective", "1.5.7", "Projections", "Perspective projection", () => new PerspectiveSample(), [0],
             "Perspective(60°, aspect, 0.1, 100) from (10, 10, 10): the grid as a foreshortened diamond, far corner at the top, the tiny red cube at the origin."),
+        new("ortho-aspect", "1.5.7", "Projections", "Orthographic box and aspect ratio", () => new OrthoAspect(), [0, 30],
+            "Exercise: use GL.Ortho(-10, 10, -10, 10, -100, 100), make the window much wider, then multiply left and right by width / height and compare. Reference: frame 0 with the aspect (the cube keeps its shape), A pressed at update 10 turns it off and frame 30 is stretched sideways by 4:3.",
+            Keys: "A: toggle the aspect-ratio correction", IsExercise: true, Script: new InputScript().Hold(Key.A, 10, 10)),
         new("viewport", "1.5.8", "Viewport", "Split screen", () => new SplitScreen(), [0],
             "Two viewports in one frame: left half and right half, each with its own camera and a projection using the half's aspect ratio."),
+        new("pixel-perfect", "1.5.8", "Viewport", "Pixel-perfect orthographic projection", () => new PixelPerfect(), [0],
+            "GL.Ortho(0, width, height, 0, -1, 1) over the whole viewport: one unit per pixel, origin top-left, y down; a square from pixel 4 to 7 covers exactly those pixels."),
         new("mr-roboto-static", "1.5.9", "Mr.Roboto", "Mr.Roboto standing", () => new MrRoboto(RobotJoints.None), [0],
             "DrawRobot(-1, 1, 0): head, body, two arms, two legs with feet nested in the legs; eight coloured cubes, Push/Translate/Scale/Draw/Pop each."),
         new("mr-roboto-elbow", "1.5.9", "Mr.Roboto", "Limbs turning about their centres", () => new MrRoboto(RobotJoints.Centre), Swing,
