@@ -183,7 +183,7 @@ public class ProbeTests
     public void MatrixDemoCubes()
     {
         var pv = RobotProjection * Matrix4.LookAt(new Vector3(10, 4, 0), Origin, Up);
-        foreach (var id in new[] { "matrix-demo", "matrix-demo-custom" })
+        foreach (var id in new[] { "matrix-demo", "matrix-demo-custom", "matrix-storage" })
         {
             var image = TestRender.Frame(id, 0);
             AssertAt(image, pv, new Vector3(-2, 1, 3), Red, $"{id} red cube centre");

@@ -142,6 +142,17 @@ public class TransformationTests
     }
 
     [Test]
+    public void StorageExerciseOrderIsTheTransposeOfOurs()
+    {
+        float[] letters = Enumerable.Range(0, 16).Select(i => (float)i).ToArray(); // A = 0 ... P = 15
+        string Name(float[] order) => new(order.Select(v => (char)('A' + (int)v)).ToArray());
+        Assert.That(Name(letters), Is.EqualTo("ABCDEFGHIJKLMNOP"));
+        Assert.That(Name(MatrixStorage.ToColumnMajor(letters)), Is.EqualTo("AEIMBFJNCGKODHLP"));
+        var model = Matrix4.Translate(new Vector3(-2, 1, 3)) * Matrix4.AngleAxis(45, 1, 0, 0);
+        Assert.That(MatrixStorage.ToColumnMajor(model.Matrix), Is.EqualTo(model.OpenGL));
+    }
+
+    [Test]
     public void SolarSystemHasOneSunAndTwoPlanetsEachWithAMoon()
     {
         Assert.That(SolarSystemLayout.Planets, Has.Length.EqualTo(2));
@@ -157,7 +168,7 @@ public class TransformationTests
     static readonly string[] Exercises =
     [
         "polygon-modes", "culling", "polygon-smooth",
-        "rotate", "scale-2", "scale-quarter", "box-demo", "matrix-stack", "ortho-aspect", "mr-roboto-elbow", "mr-roboto",
+        "rotate", "scale-2", "scale-quarter", "box-demo", "matrix-stack", "ortho-aspect", "mr-roboto-elbow", "mr-roboto", "matrix-storage",
         "parent-child", "mr-roboto-custom", "solar-system", "solar-system-custom",
     ];
 
