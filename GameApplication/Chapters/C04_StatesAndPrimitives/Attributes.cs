@@ -14,44 +14,47 @@ public sealed class Attributes : Game
     public readonly record struct Vertex(float x, float y, float z);
     public readonly record struct Triangle(Vertex v1, Vertex v2, Vertex v3);
 
-    readonly List<Triangle> triangles = [];
-    bool renderWireframe;
+    List<Triangle> leftModel = [], rightModel = [];
 
     public override void Initialize()
     {
-        // A small "model": a fan of six triangles around (0, 0.35), a hexagon.
+        leftModel = Hexagon(-0.5f);
+        rightModel = Hexagon(0.5f);
+    }
+
+    // A small "model": a fan of six triangles around (centreX, 0.35), a hexagon. No matrices yet
+    // (they come in 1.5), so each copy has its own vertices.
+    static List<Triangle> Hexagon(float centreX)
+    {
+        var model = new List<Triangle>();
         for (int i = 0; i < 6; ++i)
         {
             double a0 = i * Math.PI / 3.0, a1 = (i + 1) * Math.PI / 3.0;
-            triangles.Add(new Triangle(
-                new Vertex(0.0f, 0.35f, 0.0f),
-                new Vertex(0.3f * (float)Math.Cos(a0), 0.35f + 0.4f * (float)Math.Sin(a0), 0.0f),
-                new Vertex(0.3f * (float)Math.Cos(a1), 0.35f + 0.4f * (float)Math.Sin(a1), 0.0f)));
+            model.Add(new Triangle(
+                new Vertex(centreX, 0.35f, 0.0f),
+                new Vertex(centreX + 0.3f * (float)Math.Cos(a0), 0.35f + 0.4f * (float)Math.Sin(a0), 0.0f),
+                new Vertex(centreX + 0.3f * (float)Math.Cos(a1), 0.35f + 0.4f * (float)Math.Sin(a1), 0.0f)));
         }
+        return model;
     }
 
     public override void Render()
     {
-        foreach (var (offset, wireframe) in new[] { (-0.5f, true), (0.5f, false) })
+        foreach (var (centreX, model, wireframe) in new[] { (-0.5f, leftModel, true), (0.5f, rightModel, false) })
         {
-            renderWireframe = wireframe;
-            GL.MatrixMode(MatrixMode.Modelview);
-            GL.LoadIdentity();
-            GL.Translate(offset, 0.0f, 0.0f);
-            RenderModel();
+            RenderModel(model, renderWireframe: wireframe);
 
             // Drawn with whatever state RenderModel left behind: filled, since it popped its changes.
             GL.Begin(PrimitiveType.Quads);
-            GL.Vertex3(-0.25f, -0.75f, 0.0f);
-            GL.Vertex3(0.25f, -0.75f, 0.0f);
-            GL.Vertex3(0.25f, -0.35f, 0.0f);
-            GL.Vertex3(-0.25f, -0.35f, 0.0f);
+            GL.Vertex3(centreX - 0.25f, -0.75f, 0.0f);
+            GL.Vertex3(centreX + 0.25f, -0.75f, 0.0f);
+            GL.Vertex3(centreX + 0.25f, -0.35f, 0.0f);
+            GL.Vertex3(centreX - 0.25f, -0.35f, 0.0f);
             GL.End();
         }
-        GL.LoadIdentity();
     }
 
-    void RenderModel()
+    static void RenderModel(List<Triangle> triangles, bool renderWireframe)
     {
         // This model might be rendered in wireframe, or without textures, depending on a variable:
         // save the polygon and texture state first.
