@@ -50,7 +50,10 @@ public sealed class MainGameWindow : GameWindow
         MouseMove += (_, e) => (mouseX, mouseY) = (e.X, e.Y);
     }
 
-    SceneInfo Scene => SceneCatalog.All[sceneIndex];
+    // A scene that is not in the catalogue (the OBJ viewer of `view FILE`), shown until PageUp/PageDown.
+    SceneInfo? outsideScene;
+
+    SceneInfo Scene => outsideScene ?? SceneCatalog.All[sceneIndex];
 
     bool showingKeys;
 
@@ -74,7 +77,8 @@ public sealed class MainGameWindow : GameWindow
         GameFramework.Native.OpenTKNative.Install();
         try
         {
-            Window = new MainGameWindow(SceneCatalog.IndexOf(scene));
+            int index = SceneCatalog.IndexOf(scene);
+            Window = new MainGameWindow(Math.Max(index, 0)) { outsideScene = index < 0 ? scene : null };
             return Window;
         }
         catch (Exception e) when (e is not OutOfMemoryException)
@@ -126,6 +130,7 @@ public sealed class MainGameWindow : GameWindow
     void SwitchTo(int index)
     {
         StopScene();
+        if (index != sceneIndex) outsideScene = null;
         sceneIndex = (index % SceneCatalog.All.Count + SceneCatalog.All.Count) % SceneCatalog.All.Count;
         StartScene();
     }
