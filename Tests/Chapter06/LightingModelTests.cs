@@ -1,0 +1,355 @@
+using GameApplication;
+using GameFramework;
+using GameFramework.Hosting;
+using GameFramework.Imaging;
+using NUnit.Framework;
+
+namespace Tests.Chapter06;
+
+/// <summary>
+/// Renders of the 1.6 light and material scenes held against <see cref="GouraudOracle"/>: the expected colour
+/// of a pixel is computed from the book's light, material, normal and eye values written out again here,
+/// through the fixed-function equation, with no GL. Probe pixels are picked near chosen world points, away
+/// from silhouettes and grid lines; every probe's prediction and render are written to the test output.
+/// </summary>
+public class LightingModelTests
+{
+    const int W = 400, H = 300;
+    const int Tolerance = 3;
+
+    static readonly V3 White = new(1, 1, 1), Black = new(0, 0, 0), Red = new(1, 0, 0), Green = new(0, 1, 0),
+        Blue = new(0, 0, 1), Yellow = new(1, 1, 0), Purple = new(1, 0, 1);
+
+    // ---------------------------------------------------------------------------------------------------
+    // The oracle against the numbers the chapter's own text works out.
+
+    [Test]
+    public void OracleReproducesTheBooksWorkedNumbers()
+    {
+        var up = new V3(0, 0.9063, 0.4226); // the floor normal in eye space for the orbit camera's 25° pitch
+        var d1 = new OracleLight { Position = (new V3(0, 0.5, 0.5), 0), Ambient = Blue, Diffuse = Blue, Specular = White };
+        Assert.That(Floor([d1]), Is.EqualTo((10, 10, 253)), "D1 floor");
+        Assert.That(Floor([d1 with { Position = (new V3(0, -0.5, 0.5), 0) }]), Is.EqualTo((10, 10, 61)), "D2 floor");
+        var red = new OracleLight { Position = (new V3(0, -0.5, 0.5), 0), Ambient = Red, Diffuse = Red, Specular = White };
+        Assert.That(Floor([d1, red]), Is.EqualTo((61, 10, 253)), "D3 floor");
+        var green = new OracleLight { Position = (new V3(1, 0, 0), 0), Ambient = Green, Diffuse = Green, Specular = White };
+        Assert.That(Floor([d1, red, green]), Is.EqualTo((61, 61, 253)), "D4 floor");
+
+        // MaterialColors sphere 1: ambient white, diffuse black under a red-ambient light: flat (255, 51, 51).
+        var materialLight = new OracleLight { Position = (new V3(0, 1, 1), 0), Ambient = Red, Diffuse = Blue, Specular = White };
+        var allAmbient = new OracleMaterial { Ambient = White, Diffuse = Black };
+        Assert.That(LightingEquation.Evaluate(new V3(0, 0, -5), new V3(0, 0, 1), allAmbient, [materialLight], new LightModel()).ToBytes(),
+            Is.EqualTo((255, 51, 51)));
+        // Shininess 0: the specular is full wherever N·L > 0.
+        var shiny0 = new OracleMaterial { Specular = White, Shininess = 0 };
+        Assert.That(LightingEquation.Evaluate(new V3(0, 0, -5), new V3(0, 0.1, 1), shiny0, [materialLight], new LightModel()).ToBytes(),
+            Is.EqualTo((255, 255, 255)));
+        // The spot's default 180° cutoff is no spot at all; a cone of 15° cuts off at 15°.
+        var spot = new OracleLight { Position = (new V3(0, 0, 0), 1), Diffuse = White, SpotCutoff = 15, SpotDirection = new V3(0, 0, -1) };
+        var inside = LightingEquation.Evaluate(new V3(Math.Tan(14 * Math.PI / 180), 0, -1), new V3(0, 0, 1), OracleMaterial.Default, [spot], new LightModel { GlobalAmbient = Black });
+        var outside = LightingEquation.Evaluate(new V3(Math.Tan(16 * Math.PI / 180), 0, -1), new V3(0, 0, 1), OracleMaterial.Default, [spot], new LightModel { GlobalAmbient = Black });
+        Assert.That(inside.X, Is.GreaterThan(0.7));
+        Assert.That(outside.X, Is.EqualTo(0));
+
+        (int, int, int) Floor(OracleLight[] lights) =>
+            LightingEquation.Evaluate(new V3(0, -3, -8), up, OracleMaterial.Default, lights, new LightModel()).ToBytes();
+    }
+
+    // ---------------------------------------------------------------------------------------------------
+    // Directional lights (1.6.5.1): lights set in Initialize are in eye space.
+
+    static readonly OracleLight D1Light = new() { Position = (new V3(0, 0.5, 0.5), 0), Ambient = Blue, Diffuse = Blue, Specular = White };
+    static readonly OracleLight D3Red = new() { Position = (new V3(0, -0.5, 0.5), 0), Ambient = Red, Diffuse = Red, Specular = White };
+    static readonly OracleLight D4Green = new() { Position = (new V3(1, 0, 0), 0), Ambient = Green, Diffuse = Green, Specular = White };
+
+    [TestCase(0)]
+    [TestCase(90)]
+    public void DirectionalOneLight(int frame)
+    {
+        var oracle = TestScene(OracleCamera.Orbit(frame), 0, [D1Light]);
+        CheckProbes("directional-one-light", frame, oracle,
+            Probe.Floor(-4, -3), Probe.Floor(5.5, -2), Probe.Floor(0, -6),
+            Probe.Object("cube", -1, 1.5, 0.5), Probe.Object("cube", -1, 0.5, -0.5), Probe.Object("sphere", 2.5, 1.6, -1.2),
+            Probe.Object("torus", 0.8, 2.5, -2.1));
+    }
+
+    [Test]
+    public void DirectionalLightFromBelow() =>
+        CheckProbes("directional-light-direction", 0, TestScene(OracleCamera.Orbit(0), 0, [D1Light with { Position = (new V3(0, -0.5, 0.5), 0) }]),
+            Probe.Floor(-3, -4), Probe.Object("cube", -1, 0.5, -0.5), Probe.Object("sphere", 2.5, 0.6, -1.4));
+
+    [Test]
+    public void DirectionalTwoLights() =>
+        CheckProbes("directional-two-lights", 0, TestScene(OracleCamera.Orbit(0), 0, [D1Light, D3Red]),
+            Probe.Floor(-3, -4), Probe.Object("cube", -1, 0.5, -0.5), Probe.Object("sphere", 2.5, 1.0, -1.5));
+
+    [Test]
+    public void DirectionalThreeLights() =>
+        CheckProbes("directional-three-lights", 0, TestScene(OracleCamera.Orbit(0), 0, [D1Light, D3Red, D4Green]),
+            Probe.Floor(-3, -4), Probe.Object("cube", -1, 0.5, -0.5), Probe.Object("sphere", 2.0, 1.0, -1.3), Probe.Object("sphere", 3.0, 1.0, -1.3));
+
+    // ---------------------------------------------------------------------------------------------------
+    // Point lights (1.6.5.2): set after the view, so given in world space and moved into eye space here.
+
+    static OracleLight YellowPoint(OracleCamera camera, V3 world, double kc = 1, double kl = 0, double kq = 0) => new()
+    {
+        Position = (camera.ToEye(world), 1), Ambient = Black, Diffuse = Yellow, Specular = White,
+        Constant = kc, Linear = kl, Quadratic = kq,
+    };
+
+    [TestCase(0)]
+    [TestCase(180)]
+    public void PointLight(int frame)
+    {
+        var camera = OracleCamera.Orbit(frame);
+        var oracle = TestScene(camera, 4, [YellowPoint(camera, new V3(0.5, 1, 0.5))]);
+        CheckProbes("point-light", frame, oracle,
+            Probe.Floor(0.6, -0.4), Probe.Floor(0.9, -0.9), Probe.Floor(-1.7, -1.2), Probe.Floor(-3, 2.5), Probe.Floor(-4, -4));
+    }
+
+    [TestCase("point-attenuation-neutral", 0.25, 0.25, 0.0)]
+    [TestCase("point-attenuation-dim", 0.25, 0.25, 0.25)]
+    [TestCase("point-attenuation-huge", 0.01, 0.1, 0.0)]
+    public void PointLightAttenuation(string id, double kc, double kl, double kq)
+    {
+        var camera = OracleCamera.Orbit(0);
+        var oracle = TestScene(camera, 4, [YellowPoint(camera, new V3(0.5, 1, 0.5), kc, kl, kq)]);
+        CheckProbes(id, 0, oracle, Probe.Floor(0.6, -0.4), Probe.Floor(-1.7, -1.2), Probe.Floor(5.5, -2), Probe.Floor(-4, -4));
+    }
+
+    // ---------------------------------------------------------------------------------------------------
+    // Spot light (1.6.5.3): position after the view (world), direction from Initialize (eye space).
+
+    [TestCase(0)]
+    [TestCase(360)]
+    public void SpotLightCone(int frame)
+    {
+        var camera = OracleCamera.Orbit(frame);
+        var spot = new OracleLight
+        {
+            Position = (camera.ToEye(new V3(0, 3, 3)), 1), Ambient = Black, Diffuse = Yellow, Specular = White,
+            SpotCutoff = 15, SpotExponent = 5, SpotDirection = new V3(0, -1, 0),
+        };
+        // Where the eye-space "down" axis of the spot meets the floor: the middle of the blob.
+        V3 axisWorld = WorldDirection(camera, new V3(0, -1, 0));
+        V3 centre = new V3(0, 3, 3) + axisWorld * ((3 + 0.01) / -axisWorld.Y);
+        var oracle = TestScene(camera, 8, [spot]);
+        CheckProbes("spot-light-cone", frame, oracle,
+            Probe.Floor(centre.X, centre.Z), Probe.Floor(centre.X + 0.4, centre.Z), Probe.Floor(centre.X, centre.Z - 0.5),
+            Probe.Floor(centre.X + 0.6, centre.Z - 0.6), Probe.Floor(-5, -3));
+    }
+
+    [Test]
+    public void SpotLightNewDirection()
+    {
+        // Half an orbit on, the camera looks toward -Z and the eye-space direction (-2,-1,-3) throws the beam
+        // across the floor in front of the camera and onto the cube's +Z face.
+        const int frame = 360;
+        var camera = OracleCamera.Orbit(frame);
+        var spot = new OracleLight
+        {
+            Position = (camera.ToEye(new V3(0, 3, 3)), 1), Ambient = Black, Diffuse = Yellow, Specular = White,
+            SpotCutoff = 15, SpotExponent = 5, SpotDirection = new V3(-2, -1, -3),
+        };
+        V3 axis = WorldDirection(camera, new V3(-2, -1, -3).Normalized);
+        V3 onFloor = new V3(0, 3, 3) + axis * (3.01 / -axis.Y);
+        var oracle = TestScene(camera, 8, [spot]);
+        CheckProbes("spot-light-direction", frame, oracle,
+            Probe.Floor(onFloor.X, onFloor.Z), Probe.Floor(onFloor.X + 0.5, onFloor.Z + 0.3), Probe.Object("cube", -0.5, 0.3, 1.5),
+            Probe.Object("cube", -1.5, 1.0, 1.5), Probe.Floor(-5, -3), Probe.Floor(2, 4));
+    }
+
+    static V3 WorldDirection(OracleCamera camera, V3 eyeDirection)
+    {
+        // The camera's axes in world space are the rows of the view rotation; invert by projecting.
+        V3 x = camera.DirectionToEye(new V3(1, 0, 0)), y = camera.DirectionToEye(new V3(0, 1, 0)), z = camera.DirectionToEye(new V3(0, 0, 1));
+        return new V3(x.Dot(eyeDirection), y.Dot(eyeDirection), z.Dot(eyeDirection));
+    }
+
+    // ---------------------------------------------------------------------------------------------------
+    // Materials (1.6.7): camera (0,5,-7), light from (0,1,1) in eye space, red ambient, blue diffuse, white specular.
+
+    static readonly OracleCamera MaterialCamera = new(new V3(0, 5, -7), new V3(0, 0, 0), new V3(0, 1, 0), 60, W, H);
+    static readonly OracleLight MaterialLight = new() { Position = (new V3(0, 1, 1), 0), Ambient = Red, Diffuse = Blue, Specular = White };
+
+    static GouraudOracle ThreeSpheres(OracleLight light, LightModel model, params OracleMaterial[] materials) =>
+        new(MaterialCamera, model, [.. Enumerable.Range(0, 3).Select(i =>
+            OracleMesh.From($"sphere{i + 1}", Primitives.SphereTriangles(3), new V3(-3 + 3 * i, 1, 0), materials[i], [light]))]);
+
+    static Probe[] SphereProbes() =>
+    [
+        // Upper front (toward the camera at -Z), middle and lower part of each sphere.
+        .. Enumerable.Range(0, 3).SelectMany(i => new[]
+        {
+            Probe.Object($"sphere{i + 1}", -3 + 3 * i, 1.75, -0.55),
+            Probe.Object($"sphere{i + 1}", -3 + 3 * i + 0.3, 1.2, -0.95),
+            Probe.Object($"sphere{i + 1}", -3 + 3 * i - 0.3, 0.45, -0.75),
+        }),
+    ];
+
+    [Test]
+    public void MaterialTestScene() =>
+        CheckProbes("material-test", 0, ThreeSpheres(MaterialLight, new LightModel(), OracleMaterial.Default, OracleMaterial.Default, OracleMaterial.Default), SphereProbes());
+
+    [Test]
+    public void MaterialColors() =>
+        CheckProbes("material-colors", 0, ThreeSpheres(MaterialLight, new LightModel(),
+            new OracleMaterial { Ambient = White, Diffuse = Black }, new OracleMaterial { Ambient = Black, Diffuse = White },
+            new OracleMaterial { Ambient = White, Diffuse = White }), SphereProbes());
+
+    [Test]
+    public void MaterialSpecular() =>
+        CheckProbes("material-specular", 0, ThreeSpheres(MaterialLight, new LightModel(),
+            new OracleMaterial { Specular = White, Shininess = 0 }, new OracleMaterial { Specular = White, Shininess = 16 },
+            new OracleMaterial { Specular = White, Shininess = 128 }), SphereProbes());
+
+    [Test]
+    public void MaterialSpecularColour() =>
+        CheckProbes("material-specular-colour", 0, ThreeSpheres(MaterialLight with { Specular = Green }, new LightModel(),
+            new OracleMaterial { Specular = Black, Shininess = 16 }, new OracleMaterial { Specular = new V3(0.5, 0.5, 0.5), Shininess = 16 },
+            new OracleMaterial { Specular = White, Shininess = 16 }), SphereProbes());
+
+    [Test]
+    public void ColorTrackingAmbientAndDiffuse() =>
+        CheckProbes("color-tracking-ambient-diffuse", 0, ThreeSpheres(MaterialLight, new LightModel(),
+            new OracleMaterial { Ambient = Red, Diffuse = Red, Specular = White, Shininess = 20 },
+            new OracleMaterial { Ambient = Green, Diffuse = Green, Specular = White, Shininess = 20 },
+            new OracleMaterial { Ambient = Blue, Diffuse = Blue, Specular = White, Shininess = 20 }), SphereProbes());
+
+    [Test]
+    public void ColorTrackingWhiteLight()
+    {
+        var light = new OracleLight { Position = (new V3(0, 1, 1), 0), Ambient = new V3(0.2, 0.2, 0.2), Diffuse = new V3(0.8, 0.8, 0.8), Specular = White };
+        CheckProbes("color-tracking-white-light", 0, ThreeSpheres(light, new LightModel(),
+            new OracleMaterial { Ambient = Red, Diffuse = Red, Specular = White, Shininess = 20 },
+            new OracleMaterial { Ambient = Green, Diffuse = Green, Specular = White, Shininess = 20 },
+            new OracleMaterial { Ambient = Blue, Diffuse = Blue, Specular = White, Shininess = 20 }), SphereProbes());
+    }
+
+    // ---------------------------------------------------------------------------------------------------
+    // The lighting model (1.6.9): sphere 1 keeps the defaults, spheres 2 and 3 use the option.
+
+    static readonly OracleLight ModelLight = new() { Position = (new V3(0, 1, 1), 0), Ambient = Black, Diffuse = White, Specular = White };
+    static readonly OracleMaterial ModelMaterial = new() { Ambient = new V3(0.3, 0.5, 1), Diffuse = new V3(0.3, 0.5, 1), Specular = White, Shininess = 16 };
+
+    [Test]
+    public void LightingModelGlobalAmbient()
+    {
+        var underWater = new LightModel { GlobalAmbient = new V3(0, 0.2, 0.3) };
+        var probes = SphereProbes();
+        CheckProbes("lighting-model-ambient", 0, ThreeSpheres(ModelLight, new LightModel(), ModelMaterial, ModelMaterial, ModelMaterial), probes[..3]);
+        CheckProbes("lighting-model-ambient", 0, ThreeSpheres(ModelLight, underWater, ModelMaterial, ModelMaterial, ModelMaterial), probes[3..]);
+    }
+
+    [Test]
+    public void LightingModelLocalViewer()
+    {
+        var probes = SphereProbes();
+        CheckProbes("lighting-model-local-viewer", 0, ThreeSpheres(ModelLight, new LightModel(), ModelMaterial, ModelMaterial, ModelMaterial), probes[..3]);
+        CheckProbes("lighting-model-local-viewer", 0, ThreeSpheres(ModelLight, new LightModel { LocalViewer = true }, ModelMaterial, ModelMaterial, ModelMaterial), probes[3..]);
+    }
+
+    // ---------------------------------------------------------------------------------------------------
+    // Lighting Review (1.6.10): a white light from (1,1,0) set after the view; GL.Color is the material.
+
+    [TestCase(0)]
+    [TestCase(360)]
+    public void LightingReviewGoodSettings(int frame)
+    {
+        var camera = OracleCamera.Orbit(frame);
+        var light = new OracleLight { Position = (camera.DirectionToEye(new V3(1, 1, 0)), 0), Ambient = Black, Diffuse = White, Specular = White };
+        OracleMaterial Coloured(V3 c) => new() { Ambient = c, Diffuse = c, Specular = White, Shininess = 32 };
+        var oracle = new GouraudOracle(camera, new LightModel(),
+            OracleMesh.Plane("floor", 10, -0.01f, 0, Coloured(new V3(0.4, 0.4, 0.4)), [light]),
+            OracleMesh.From("torus", Primitives.TorusTriangles(), new V3(0, 2.5, -2), Coloured(Green), [light]),
+            OracleMesh.From("sphere", Primitives.SphereTriangles(2), new V3(2.5, 1, -0.5), Coloured(Red), [light]),
+            OracleMesh.From("cube", Primitives.CubeTriangles(), new V3(-1, 0.5, 0.5), Coloured(Blue), [light]));
+        CheckProbes("lighting-review", frame, oracle,
+            Probe.Floor(-4, -3), Probe.Object("cube", -1, 1.5, 0.5), Probe.Object("sphere", 2.5, 1.6, -1.2), Probe.Object("sphere", 2.5, 1.6, 0.2));
+    }
+
+    // ---------------------------------------------------------------------------------------------------
+
+    /// <summary>The test scene's floor, torus, sphere and cube, all in the default material, under the same lights.</summary>
+    static GouraudOracle TestScene(OracleCamera camera, int floorSubdiv, OracleLight[] lights) => new(camera, new LightModel(),
+        OracleMesh.Plane("floor", 10, -0.01f, floorSubdiv, OracleMaterial.Default, lights),
+        OracleMesh.From("torus", Primitives.TorusTriangles(), new V3(0, 2.5, -2), OracleMaterial.Default, lights),
+        OracleMesh.From("sphere", Primitives.SphereTriangles(2), new V3(2.5, 1, -0.5), OracleMaterial.Default, lights),
+        OracleMesh.From("cube", Primitives.CubeTriangles(), new V3(-1, 0.5, 0.5), OracleMaterial.Default, lights));
+
+    /// <summary>A world point to probe near: on the floor (at y = -0.01) or on a named object's surface.</summary>
+    public sealed record Probe(string Mesh, V3 Point)
+    {
+        public static Probe Floor(double x, double z) => new("floor", new V3(x, -0.01, z));
+        public static Probe Object(string mesh, double x, double y, double z) => new(mesh, new V3(x, y, z));
+    }
+
+    static readonly Dictionary<(string, int), RgbaImage> renders = [];
+
+    static RgbaImage Render(string id, int frame)
+    {
+        lock (renders)
+        {
+            if (!renders.TryGetValue((id, frame), out var image))
+                renders[(id, frame)] = image = OffscreenHost.RenderFrame(SceneCatalog.Find(id).Create, frame, W, H);
+            return image;
+        }
+    }
+
+    static void CheckProbes(string id, int frame, GouraudOracle oracle, params Probe[] probes)
+    {
+        var image = Render(id, frame);
+        var failures = new List<string>();
+        foreach (var probe in probes)
+        {
+            var (px, py, hit) = FindPixel(oracle, probe);
+            var expected = hit.Colour.ToBytes();
+            var (r, g, b, _) = image[px, py];
+            string line = $"{id} frame {frame}: {probe.Mesh} near {probe.Point} -> pixel ({px},{py}) world {hit.Point}: predicted {expected}, rendered ({r},{g},{b})";
+            TestContext.Out.WriteLine(line);
+            if (Math.Abs(r - expected.R) > Tolerance || Math.Abs(g - expected.G) > Tolerance || Math.Abs(b - expected.B) > Tolerance)
+                failures.Add(line);
+        }
+        Assert.That(failures, Is.Empty, string.Join("\n", failures));
+    }
+
+    /// <summary>
+    /// The pixel nearest the probe's projection whose ray, and its eight neighbours' rays, hit the probe's
+    /// mesh (so not on a silhouette), and — on the floor — at least 2 pixels from any grid line, which is
+    /// drawn over the floor with colours of its own.
+    /// </summary>
+    static (int X, int Y, GouraudOracle.Hit Hit) FindPixel(GouraudOracle oracle, Probe probe)
+    {
+        var (fx, fy) = oracle.Camera.ToPixel(probe.Point);
+        int cx = (int)Math.Floor(fx), cy = (int)Math.Floor(fy);
+        for (int radius = 0; radius <= 12; ++radius)
+        {
+            for (int dy = -radius; dy <= radius; ++dy)
+            {
+                for (int dx = -radius; dx <= radius; ++dx)
+                {
+                    if (Math.Max(Math.Abs(dx), Math.Abs(dy)) != radius) continue;
+                    int x = cx + dx, y = cy + dy;
+                    if (x < 1 || y < 1 || x >= W - 1 || y >= H - 1) continue;
+                    var hit = oracle.Predict(x, y);
+                    if (hit == null || hit.Mesh != probe.Mesh) continue;
+                    if (probe.Mesh == "floor" && NearGridLine(oracle.Camera, hit.Point, x + 0.5, y + 0.5)) continue;
+                    bool interior = true;
+                    for (int ny = -1; ny <= 1 && interior; ++ny)
+                        for (int nx = -1; nx <= 1 && interior; ++nx)
+                            if ((nx != 0 || ny != 0) && oracle.Predict(x + nx, y + ny)?.Mesh != probe.Mesh) interior = false;
+                    if (interior) return (x, y, hit);
+                }
+            }
+        }
+        throw new AssertionException($"no clean pixel of {probe.Mesh} near {probe.Point} (projects to {fx:0.0},{fy:0.0})");
+    }
+
+    static bool NearGridLine(OracleCamera camera, V3 p, double px, double py)
+    {
+        double lineX = Math.Round(p.X * 2) / 2, lineZ = Math.Round(p.Z * 2) / 2;
+        var (ax, ay) = camera.ToPixel(new V3(lineX, 0, p.Z));
+        var (bx, by) = camera.ToPixel(new V3(p.X, 0, lineZ));
+        return Math.Sqrt((ax - px) * (ax - px) + (ay - py) * (ay - py)) < 2.0 || Math.Sqrt((bx - px) * (bx - px) + (by - py) * (by - py)) < 2.0;
+    }
+}
