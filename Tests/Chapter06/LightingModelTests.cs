@@ -1,8 +1,7 @@
 using GameApplication;
 using GameFramework;
-using GameFramework.Hosting;
+using Tests.Support;
 using GameFramework.Imaging;
-using NUnit.Framework;
 
 namespace Tests.Chapter06;
 
@@ -291,7 +290,7 @@ public class LightingModelTests
         lock (renders)
         {
             if (!renders.TryGetValue((id, frame), out var image))
-                renders[(id, frame)] = image = OffscreenHost.RenderFrame(SceneCatalog.Find(id).Create, frame, W, H);
+                renders[(id, frame)] = image = TestRender.Frame(id, frame, W, H);
             return image;
         }
     }

@@ -1,5 +1,4 @@
 using GameFramework;
-using NUnit.Framework;
 
 namespace Tests.Chapter06;
 

@@ -71,7 +71,7 @@ public static class Scenes
             "Factors near 0 make a huge light: about 9× at d=1, 2× at d=5, a large saturated yellow area."),
         new("local-light-attached", "1.6.5.2", Point, "Local light", () => new LocalLightSample(orbit: false), [0],
             "A blue Light1 positioned inside the sphere's matrices, at sphere-local (-2,0,-2), enabled only for the sphere; blue over yellow makes white."),
-        new("local-light-orbit", "1.6.5.2", Point, "Local light orbiting the sphere", () => new LocalLightSample(), [0, 40, 120],
+        new("local-light-orbit", "1.6.5.2", Point, "Local light orbiting the sphere", () => new LocalLightSample(), [0, 20, 120],
             "LocalLightSample: the blue light circles the sphere at 90°/s with a small unlit blue marker; the sphere is subdivided 5 times."),
 
         new("spot-light-point", "1.6.5.3", Spot, "Point light at (0, 3, 3)", () => new SpotLightScene(SpotLightStep.PointLight), [0],
