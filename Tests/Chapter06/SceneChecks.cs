@@ -1,4 +1,5 @@
 using GameApplication.Chapters.C06_ColorsAndLights;
+using Math_Implementation;
 using Tests.Support;
 
 namespace Tests.Chapter06;
@@ -207,7 +208,7 @@ public class SceneChecks
     [Test]
     public void GetNormalOfTheBooksTriangleIsUp()
     {
-        var n = NormalsDemo.GetNormal(new Triangle(new Vec3(-3, 0, 2), new Vec3(2, 0, 0), new Vec3(-1, 0, -3)));
+        var n = NormalsDemo.GetNormal(new Triangle(new Vector3(-3, 0, 2), new Vector3(2, 0, 0), new Vector3(-1, 0, -3)));
         Assert.That((n.X, n.Y, n.Z), Is.EqualTo((0f, 1f, 0f)));
     }
 }

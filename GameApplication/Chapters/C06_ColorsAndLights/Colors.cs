@@ -1,3 +1,4 @@
+using Math_Implementation;
 using OpenTK.Graphics.OpenGL;
 using GameFramework;
 
@@ -98,7 +99,7 @@ public sealed class ShadingTriangle(ShadingModel shading = ShadingModel.Smooth) 
 
     public override void Render()
     {
-        View.LoadLookAt((0, 0, 30), (0, 0, 0), (0, 1, 0));
+        View.LoadLookAt(new Vector3(0, 0, 30), new Vector3(0, 0, 0), new Vector3(0, 1, 0));
         grid.Render();
         GL.ShadeModel(shading);
         GL.Begin(PrimitiveType.Triangles);

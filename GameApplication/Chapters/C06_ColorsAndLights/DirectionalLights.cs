@@ -1,3 +1,4 @@
+using Math_Implementation;
 using GameFramework;
 using OpenTK.Graphics.OpenGL;
 
@@ -81,7 +82,7 @@ public class DirectionalDynamic : LightingScene
     protected static readonly float[] green = [0f, 1f, 0f, 1f];
 
     protected float redAngleX = 0.0f, redAngleY = 0.0f, greenAngleX = 0.0f, greenAngleY = 0.0f;
-    protected (float X, float Y, float Z) redPosition, greenPosition;
+    protected Vector3 redPosition, greenPosition;
 
     public override void Initialize()
     {
@@ -144,8 +145,8 @@ public class DirectionalDynamic : LightingScene
         GL.PushMatrix();
         GL.Translate(4f, 4f, 0f);
         GL.Begin(PrimitiveType.Lines);
-        var r = Normalize(redPosition);
-        var g = Normalize(greenPosition);
+        Vector3 r = Vector3.Normalize(redPosition);
+        Vector3 g = Vector3.Normalize(greenPosition);
         GL.Color3(1f, 0f, 0f);
         GL.Vertex3(0f, 0f, 0f);
         GL.Vertex3(-r.X, -r.Y, -r.Z);
@@ -155,12 +156,6 @@ public class DirectionalDynamic : LightingScene
         GL.End();
         GL.PopMatrix();
         GL.Enable(EnableCap.Lighting);
-    }
-
-    static (float X, float Y, float Z) Normalize((float X, float Y, float Z) v)
-    {
-        float len = MathF.Sqrt(v.X * v.X + v.Y * v.Y + v.Z * v.Z);
-        return (v.X / len, v.Y / len, v.Z / len);
     }
 }
 

@@ -1,3 +1,4 @@
+using Math_Implementation;
 using GameFramework;
 using OpenTK.Graphics.OpenGL;
 
@@ -48,7 +49,7 @@ public class LightingScene : Game
 
     /// <summary>The orbiting view: <c>Matrix4.LookAt(eye, origin, up)</c> loaded into the modelview.</summary>
     protected void LoadCamera() =>
-        View.LoadLookAt(View.OrbitEye(cameraAngleX, cameraAngleY, cameraDistance), (0, 0, 0), (0, 1, 0));
+        View.LoadLookAt(View.OrbitEye(cameraAngleX, cameraAngleY, cameraDistance), new Vector3(0, 0, 0), new Vector3(0, 1, 0));
 
     // The objects, at the book's positions. The colours only show while lighting is off (or with
     // ColorMaterial): a lit object takes its colour from the material.
@@ -87,7 +88,7 @@ public sealed class StaticLightingScene : LightingScene
 
     public override void Render()
     {
-        View.LoadLookAt((0, 5, 10), (0, 0, 0), (0, 1, 0));
+        View.LoadLookAt(new Vector3(0, 5, 10), new Vector3(0, 0, 0), new Vector3(0, 1, 0));
         grid.Render();
         RenderTorus();
         RenderSphere();

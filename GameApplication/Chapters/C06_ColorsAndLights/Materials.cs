@@ -1,3 +1,4 @@
+using Math_Implementation;
 using GameFramework;
 using OpenTK.Graphics.OpenGL;
 
@@ -42,7 +43,7 @@ public class MaterialTestScene(bool lit = true) : Game
 
     public override void Render()
     {
-        View.LoadLookAt((0, 5, -7), (0, 0, 0), (0, 1, 0));
+        View.LoadLookAt(new Vector3(0, 5, -7), new Vector3(0, 0, 0), new Vector3(0, 1, 0));
         RenderGrid();
         GL.Color3(0f, 0f, 1f);
         for (int i = 0; i < 3; ++i)

@@ -1,3 +1,4 @@
+using Math_Implementation;
 using GameFramework;
 using OpenTK.Graphics.OpenGL;
 
@@ -28,7 +29,7 @@ public sealed class HeadlightScene : LightingScene
         float[] pos = [0, 0, 0, 1];
         GL.Light(LightName.Light0, LightParameter.Position, pos);
         GL.Light(LightName.Light0, LightParameter.SpotDirection, new float[] { 0f, 0f, -1f });
-        View.MultLookAt(View.OrbitEye(cameraAngleX, cameraAngleY, cameraDistance), (0, 0, 0), (0, 1, 0));
+        View.MultLookAt(View.OrbitEye(cameraAngleX, cameraAngleY, cameraDistance), new Vector3(0, 0, 0), new Vector3(0, 1, 0));
         grid.Render(6);
         RenderTorus();
         RenderSphere();

@@ -1,24 +1,11 @@
+using Math_Implementation;
 using GameFramework;
 using OpenTK.Graphics.OpenGL;
 
 namespace GameApplication.Chapters.C06_ColorsAndLights;
 
-/// <summary>A point or direction for the Normals section's <c>GetNormal</c>.</summary>
-public readonly record struct Vec3(float X, float Y, float Z)
-{
-    public static Vec3 operator -(Vec3 a, Vec3 b) => new(a.X - b.X, a.Y - b.Y, a.Z - b.Z);
-
-    public static Vec3 Cross(Vec3 a, Vec3 b) => new(a.Y * b.Z - a.Z * b.Y, a.Z * b.X - a.X * b.Z, a.X * b.Y - a.Y * b.X);
-
-    public static Vec3 Normalize(Vec3 v)
-    {
-        float len = MathF.Sqrt(v.X * v.X + v.Y * v.Y + v.Z * v.Z);
-        return new(v.X / len, v.Y / len, v.Z / len);
-    }
-}
-
 /// <summary>Three corners, counter-clockwise seen from the front.</summary>
-public readonly record struct Triangle(Vec3 p1, Vec3 p2, Vec3 p3);
+public readonly record struct Triangle(Vector3 p1, Vector3 p2, Vector3 p3);
 
 /// <summary>
 /// 1.6.8 Normals: the same shapes with face normals (flat) and with vertex normals (soft), lit by one white
@@ -30,12 +17,12 @@ public sealed class NormalsDemo : Game
 {
     /// <summary>The book's face normal: the cross product of two edges, normalised; it points out of the
     /// side from which the corners run counter-clockwise.</summary>
-    public static Vec3 GetNormal(Triangle tri)
+    public static Vector3 GetNormal(Triangle tri)
     {
-        Vec3 v1 = tri.p2 - tri.p1;
-        Vec3 v2 = tri.p3 - tri.p1;
-        Vec3 cross = Vec3.Cross(v1, v2);
-        Vec3 norm = Vec3.Normalize(cross);
+        Vector3 v1 = tri.p2 - tri.p1;
+        Vector3 v2 = tri.p3 - tri.p1;
+        Vector3 cross = Vector3.Cross(v1, v2);
+        Vector3 norm = Vector3.Normalize(cross);
         return norm;
     }
 
@@ -58,7 +45,7 @@ public sealed class NormalsDemo : Game
 
     public override void Render()
     {
-        View.LoadLookAt((0, 2.5f, 7), (0, 0, 0), (0, 1, 0));
+        View.LoadLookAt(new Vector3(0, 2.5f, 7), new Vector3(0, 0, 0), new Vector3(0, 1, 0));
         GL.Color3(0.7f, 0.7f, 0.75f);
 
         Place(-3.3f, 30, () => Draw(Primitives.CubeTriangles(), FaceNormal));
@@ -78,12 +65,12 @@ public sealed class NormalsDemo : Game
         GL.PopMatrix();
     }
 
-    static Vec3 FaceNormal(Triangle tri, Vec3 corner) => GetNormal(tri);
+    static Vector3 FaceNormal(Triangle tri, Vector3 corner) => GetNormal(tri);
 
-    static Vec3 CornerNormal(Triangle tri, Vec3 corner) => Vec3.Normalize(corner);
+    static Vector3 CornerNormal(Triangle tri, Vector3 corner) => Vector3.Normalize(corner);
 
     /// <summary>Draws a triangle list with the normal <paramref name="normal"/> gives each corner.</summary>
-    static void Draw(IReadOnlyList<PrimitiveVertex> vertices, Func<Triangle, Vec3, Vec3> normal)
+    static void Draw(IReadOnlyList<PrimitiveVertex> vertices, Func<Triangle, Vector3, Vector3> normal)
     {
         GL.Begin(PrimitiveType.Triangles);
         for (int i = 0; i < vertices.Count; i += 3)
@@ -99,5 +86,5 @@ public sealed class NormalsDemo : Game
         GL.End();
     }
 
-    static Vec3 At(PrimitiveVertex v) => new(v.X, v.Y, v.Z);
+    static Vector3 At(PrimitiveVertex v) => new(v.X, v.Y, v.Z);
 }
