@@ -204,6 +204,25 @@ public class LightingModelTests
             Probe.Object("cube", -1.5, 1.0, 1.5), Probe.Floor(-5, -3), Probe.Floor(2, 4));
     }
 
+    /// <summary>The fix: the direction set after the view is a world direction, so the blob's middle is
+    /// under the light at (0, 0, 3) whatever the camera angle.</summary>
+    [TestCase(180)]
+    [TestCase(360)]
+    public void SpotLightWorldDirection(int frame)
+    {
+        var camera = OracleCamera.Orbit(frame);
+        var spot = new OracleLight
+        {
+            Position = (camera.ToEye(new V3(0, 3, 3)), 1), Ambient = Black, Diffuse = Yellow, Specular = White,
+            SpotCutoff = 15, SpotExponent = 5, SpotDirection = camera.DirectionToEye(new V3(0, -1, 0)),
+        };
+        var oracle = TestScene(camera, 8, [spot]);
+        CheckProbes("spot-light-world-direction", frame, oracle,
+            Probe.Floor(0.1, 3.1), Probe.Floor(0.5, 3.0), Probe.Floor(0, 2.4), Probe.Floor(1.2, 3), Probe.Floor(-5, -3));
+        var (x, y, _) = FindPixel(oracle, Probe.Floor(0.1, 3.1));
+        Assert.That(Render("spot-light-world-direction", frame)[x, y].R, Is.GreaterThan(150), "the middle of the blob is under the light");
+    }
+
     static V3 WorldDirection(OracleCamera camera, V3 eyeDirection)
     {
         // The camera's axes in world space are the rows of the view rotation; invert by projecting.

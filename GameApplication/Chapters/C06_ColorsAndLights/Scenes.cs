@@ -87,6 +87,9 @@ public static class Scenes
             IsExercise: true),
         new("spot-light-direction", "1.6.5.3", Spot, "Direction (-2, -1, -3)", () => new SpotLightScene(SpotLightStep.NewDirection), [0, 360],
             "The spot turned to (-2,-1,-3) so it lights geometry other than the floor; the line drifts away from the real beam as the camera turns."),
+        new("spot-light-world-direction", "1.6.5.3", Spot, "Direction set after the view", () => new SpotLightScene(SpotLightStep.WorldDirection), [180, 360],
+            "The fix for the drift: SpotDirection (0,-1,0) set after the view, like the position, is a world direction: the blob stays under the light at (0,0,3) as the camera orbits."),
+
         new("material-test-unlit", "1.6.7.1", TestScene, "Material test scene (unlit)", () => new MaterialTestScene(lit: false), [0],
             "Three solid blue spheres at x=-3, 0, 3 seen from (0,5,-7): sphere 1 on the right, sphere 3 on the left."),
         new("material-test", "1.6.7.1", TestScene, "Material test scene (lit)", () => new MaterialTestScene(), [0],

@@ -14,12 +14,15 @@ public enum SpotLightStep
     Visualiser,
     /// <summary>The direction changed to (-2, -1, -3) so it lights more than the floor.</summary>
     NewDirection,
+    /// <summary>The fix for the drift: the direction (0, -1, 0) set after the view, so it is a world direction
+    /// and the blob stays under the light, where the visualiser's line points.</summary>
+    WorldDirection,
 }
 
 /// <summary>
 /// 1.6.5.3 Spot Light. As in the book the spot direction is set in Initialize, where it is an eye-space
 /// direction ("down" for the pitched camera): the blob is not under the marker's line and circles as the
-/// camera orbits — the drift the book points out.
+/// camera orbits — the drift the book points out. The last step sets it after the view instead.
 /// </summary>
 public sealed class SpotLightScene(SpotLightStep step) : LightingScene
 {
@@ -41,7 +44,8 @@ public sealed class SpotLightScene(SpotLightStep step) : LightingScene
         {
             GL.Light(LightName.Light0, LightParameter.SpotCutoff, 15f);
             GL.Light(LightName.Light0, LightParameter.SpotExponent, 5f);
-            GL.Light(LightName.Light0, LightParameter.SpotDirection, direction);
+            if (step != SpotLightStep.WorldDirection)
+                GL.Light(LightName.Light0, LightParameter.SpotDirection, direction);
         }
     }
 
@@ -49,6 +53,8 @@ public sealed class SpotLightScene(SpotLightStep step) : LightingScene
     {
         LoadCamera();
         GL.Light(LightName.Light0, LightParameter.Position, pos);
+        if (step == SpotLightStep.WorldDirection)
+            GL.Light(LightName.Light0, LightParameter.SpotDirection, direction);
         grid.Render(8);
         if (step >= SpotLightStep.Visualiser) RenderVisualiser();
         RenderTorus();
