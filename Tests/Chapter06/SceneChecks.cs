@@ -20,6 +20,36 @@ public class SceneChecks
         return ((int)Math.Floor(x), (int)Math.Floor(y));
     }
 
+    /// <summary>The oracle's camera maths against the projected centres the chapter's spec computed at 800×600.</summary>
+    [Test]
+    public void CameraMathsMatchTheSpecsProjectedCentres()
+    {
+        var up = new V3(0, 1, 0);
+        var staticCamera = new OracleCamera(new V3(0, 5, 10), new V3(0, 0, 0), up, 60, 800, 600);
+        var orbit = OracleCamera.Orbit(0, 800, 600);
+        var material = new OracleCamera(new V3(0, 5, -7), new V3(0, 0, 0), up, 60, 800, 600);
+        var triangle = new OracleCamera(new V3(0, 0, 30), new V3(0, 0, 0), up, 60, 800, 600);
+        (OracleCamera Camera, V3 Point, double X, double Y, string What)[] cases =
+        [
+            (staticCamera, new V3(0, 2.5, -2), 400, 163, "static: torus"), (staticCamera, new V3(2.5, 1, -0.5), 516, 248, "static: sphere"),
+            (staticCamera, new V3(-1, 0.5, 0.5), 351, 289, "static: cube"), (staticCamera, new V3(0, 0, 0), 400, 300, "static: origin"),
+            (orbit, new V3(2.5, 1, -0.5), 258, 260, "orbit: sphere"), (orbit, new V3(-1, 0.5, 0.5), 451, 266, "orbit: cube"),
+            (orbit, new V3(0, 2.5, -2), 400, 196, "orbit: torus"),
+            (material, new V3(-3, 1, 0), 594, 247, "material: sphere 1"), (material, new V3(0, 1, 0), 400, 247, "material: sphere 2"),
+            (material, new V3(3, 1, 0), 206, 247, "material: sphere 3"),
+            (triangle, new V3(-10, -10, -5), 252, 448, "triangle: red"), (triangle, new V3(20, -10, -5), 697, 448, "triangle: green"),
+            (triangle, new V3(-10, 20, -5), 252, 3, "triangle: blue"),
+        ];
+        foreach (var (camera, point, x, y, what) in cases)
+        {
+            var (px, py) = camera.ToPixel(point);
+            Assert.That(px, Is.EqualTo(x).Within(1.5), what);
+            Assert.That(py, Is.EqualTo(y).Within(1.5), what);
+        }
+        Assert.That(orbit.Eye.Y, Is.EqualTo(4.226).Within(0.001));
+        Assert.That(orbit.Eye.Z, Is.EqualTo(-9.063).Within(0.001));
+    }
+
     [Test]
     public void StaticTestSceneShowsFlatUnlitColoursWhereTheObjectsProject()
     {
