@@ -68,7 +68,7 @@ public class MatrixStackTests
     }
 
     [Test]
-    public void PushIsADeepCopy()
+    public void ChangesAfterPushDoNotLeakBelow()
     {
         var stack = new MatrixStack();
         stack.Load(Matrix4.Translate(1, 0, 0));

@@ -267,8 +267,9 @@ public class OpenGLComparisonTests
         var expected = new HashSet<(int x, int y)>();
         GL.Color3(1f, 1f, 1f);
         GL.Begin(PrimitiveType.Points);
-        while (expected.Count < 40)
+        for (int attempt = 0; expected.Count < 40; attempt++)
         {
+            Assert.That(attempt, Is.LessThan(100000), "too few random points land inside the view; is the projection right?");
             Vector3 p = random.NextVector(6f);
             Vector3 ndc = Matrix4.MultiplyPoint(projection * view * model, p);
             if (MathF.Abs(ndc.X) > 0.95f || MathF.Abs(ndc.Y) > 0.95f || MathF.Abs(ndc.Z) > 0.99f) continue;
