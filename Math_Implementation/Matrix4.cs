@@ -129,6 +129,10 @@ public sealed class Matrix4
         return r.W == 1f ? r.Xyz : r.Xyz / r.W;
     }
 
+    /// <summary>A point transformed as by <see cref="MultiplyPoint"/>; the book writes
+    /// <c>Matrix4.Inverse(View) * new Vector3(0, 0, 0)</c> for the camera position.</summary>
+    public static Vector3 operator *(Matrix4 m, Vector3 point) => MultiplyPoint(m, point);
+
     /// <summary>Transforms a direction (w = 0): the upper 3x3 only, translation ignored.</summary>
     public static Vector3 MultiplyVector(Matrix4 m, Vector3 direction) =>
         Transform(m, new Vector4(direction, 0f)).Xyz;

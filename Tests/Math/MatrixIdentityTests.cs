@@ -158,6 +158,10 @@ public class MatrixIdentityTests
         Matrix4 m = Matrix4.Translate(1, 2, 3) * Matrix4.ZRotation(90) * Matrix4.Scale(2f);
         MathAssert.Vector(new Vector3(1, 4, 3), Matrix4.MultiplyPoint(m, Vector3.UnitX), 1e-6f, "S then R then T, read right to left");
         MathAssert.Vector(new Vector3(0, 2, 0), Matrix4.MultiplyVector(m, Vector3.UnitX), 1e-6f, "a direction ignores the translation");
+        MathAssert.Vector(Matrix4.MultiplyPoint(m, Vector3.UnitX), m * Vector3.UnitX, 0f, "m * Vector3 is a point");
+        // The book's camera position: the view matrix's inverse applied to the origin.
+        MathAssert.Vector(new Vector3(10, 5, 15), Matrix4.Inverse(Matrix4.LookAt(new Vector3(10, 5, 15), Vector3.Zero, Vector3.UnitY)) * new Vector3(0, 0, 0),
+            1e-4f, "Inverse(View) * origin = camera position");
         // MultiplyPoint divides by w: a point on the near plane of a perspective lands on NDC z = −1.
         Vector3 ndc = Matrix4.MultiplyPoint(Matrix4.Perspective(60, 1, 0.5f, 10f), new Vector3(0, 0, -0.5f));
         Assert.That(ndc.Z, Is.EqualTo(-1f).Within(1e-5f));
