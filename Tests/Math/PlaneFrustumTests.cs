@@ -196,5 +196,26 @@ public class PlaneFrustumTests
         Assert.That(outside, Is.GreaterThan(3000), "enough points outside to mean something");
     }
 
+    [Test]
+    public void FrustumOfProjectionViewModelIsInTheModelsLocalSpace()
+    {
+        var random = new Random(1587);
+        Matrix4 projection = Matrix4.Perspective(60, 4f / 3f, 0.1f, 100f);
+        Matrix4 view = Matrix4.LookAt(new Vector3(10, 5, 15), Vector3.Zero, Vector3.UnitY);
+        var world = new Frustum(projection, view);
+        for (int i = 0; i < 20; i++)
+        {
+            Matrix4 model = random.NextModel();
+            var local = new Frustum(projection * view * model);
+            for (int k = 0; k < 200; k++)
+            {
+                Vector3 p = random.NextVector(10f);
+                Vector3 q = Matrix4.MultiplyPoint(model, p);
+                if (world.Planes.Any(plane => MathF.Abs(Plane.HalfSpace(plane, q)) < 1e-3f)) continue;
+                Assert.That(local.ContainsPoint(p), Is.EqualTo(world.ContainsPoint(q)), $"local {p} / world {q}");
+            }
+        }
+    }
+
     static float Min(params float[] values) => values.Min();
 }
