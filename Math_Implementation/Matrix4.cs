@@ -352,7 +352,7 @@ public sealed class Matrix4
             throw new ArgumentException($"LookAt: the camera position {position} and the target {target} coincide");
         Vector3 cameraForward = Vector3.Normalize(toTarget);
         Vector3 side = Vector3.Cross(cameraForward, worldUp);
-        // Tolerance is relative: up and forward at less than about 0.06 degrees apart give no usable right axis.
+        // |forward × up| = |up|·sin(angle): below 1e-6 (0.00006°) there is no usable right axis.
         if (!(side.Length > 1e-6f * worldUp.Length))
             throw new ArgumentException($"LookAt: the up vector {worldUp} is zero or parallel to the view direction {cameraForward}");
         Vector3 cameraRight = Vector3.Normalize(side);
