@@ -22,7 +22,8 @@ public static class Primitives
     public static void DrawCube() => Cube();
 
     /// <summary>The book's <c>DrawSphere(int ndiv = 2)</c>: a subdivided icosahedron of radius 1,
-    /// 20·4^ndiv triangles, smooth normals (the unit position), spherical texture coordinates.</summary>
+    /// 20·4^ndiv triangles, smooth normals (the unit position), spherical texture coordinates (u around Y,
+    /// v from the bottom pole up; triangles across the seam at -X carry u a little past 1, so use Repeat).</summary>
     /// <exception cref="UserError">ndiv is negative or above <see cref="MaxSphereSubdivision"/>.</exception>
     public static void DrawSphere(int ndiv = 2) => Emit(SphereTriangles(ndiv));
 
