@@ -208,10 +208,11 @@ public sealed class MainGameWindow : GameWindow
         scripted.Start(ClientSize.Width, ClientSize.Height);
         GLCheck.ThrowIfError("Initialize and Resize");
         RgbaImage? last = null;
-        for (int i = 1; i <= frames; i++)
+        // Frame 0 is the render before any update, as in the offscreen host.
+        for (int i = 0; i <= frames; i++)
         {
             ProcessEvents();
-            scripted.Update(SceneDriver.FixedTimestep, script.FrameAt(i));
+            if (i > 0) scripted.Update(SceneDriver.FixedTimestep, script.FrameAt(i));
             scripted.Render();
             GLCheck.ThrowIfError($"rendering frame {i}");
             if (i == frames) last = FrameCapture.Read(ClientSize.Width, ClientSize.Height);

@@ -10,10 +10,22 @@ public class GoldenTests
         SceneCatalog.All.SelectMany(scene => scene.GoldenFrames.Select(frame =>
             new TestCaseData(scene.Id, frame).SetName($"Golden({scene.Id}, frame {frame})")));
 
+    // One run per scene renders all its golden frames, as `render` does when blessing them.
+    static readonly Dictionary<string, Lazy<IReadOnlyList<(int Frame, GameFramework.Imaging.RgbaImage Image)>>> Runs = [];
+
+    static GameFramework.Imaging.RgbaImage Render(string sceneId, int frame)
+    {
+        var scene = SceneCatalog.Find(sceneId);
+        if (!Runs.TryGetValue(sceneId, out var run))
+            Runs[sceneId] = run = new(() => GameFramework.Hosting.OffscreenHost.Render(scene.Create, scene.GoldenFrames,
+                TestRender.Width, TestRender.Height, scene.Script));
+        return run.Value.Single(r => r.Frame == frame).Image; // a GL error in any frame fails every frame of the scene
+    }
+
     [TestCaseSource(nameof(Cases))]
     public void MatchesGolden(string sceneId, int frame)
     {
-        var actual = TestRender.Frame(sceneId, frame); // throws on any GL error
+        var actual = Render(sceneId, frame);
         GoldenComparer.AssertMatches(sceneId, frame, actual,
             Path.Combine(GoldenComparer.GoldenRoot, sceneId, $"frame-{frame}.png"));
     }

@@ -3,13 +3,16 @@ using GameFramework.Imaging;
 namespace GameFramework.Hosting;
 
 /// <summary>
-/// Runs a scene offscreen with a fixed timestep: frame N is N calls of <c>Update(1/60)</c> followed by one
-/// <c>Render()</c>. Each run gets a fresh context, so no GL state leaks from one scene to another.
+/// Runs a scene offscreen with a fixed timestep: frame N is the render after N calls of <c>Update(1/60)</c>.
+/// By default only the wanted frames are rendered (a scene's Render must not change its state, so the
+/// frames in between do not matter); with <c>everyFrame</c> every update is followed by a render, as in
+/// the window, for checking that claim. Each run gets a fresh context, so no GL state leaks from one scene
+/// to another.
 /// </summary>
 public static class OffscreenHost
 {
     public static IReadOnlyList<(int Frame, RgbaImage Image)> Render(
-        Func<Game> create, IEnumerable<int> frames, int width, int height, InputScript? script = null)
+        Func<Game> create, IEnumerable<int> frames, int width, int height, InputScript? script = null, bool everyFrame = false)
     {
         var wanted = frames.Distinct().Order().ToArray();
         if (wanted.Length == 0) throw new ArgumentException("no frames to render", nameof(frames));
@@ -23,13 +26,18 @@ public static class OffscreenHost
         GLCheck.ThrowIfError("Initialize and Resize");
         try
         {
-            foreach (var frame in wanted)
+            for (int frame = 0, next = 0; next < wanted.Length; frame++)
             {
-                while (driver.Updates < frame)
-                    driver.Update(SceneDriver.FixedTimestep, script.FrameAt(driver.Updates + 1));
+                if (frame > 0) driver.Update(SceneDriver.FixedTimestep, script.FrameAt(frame));
+                bool isWanted = frame == wanted[next];
+                if (!isWanted && !everyFrame) continue;
                 driver.Render();
                 GLCheck.ThrowIfError($"rendering frame {frame}");
-                result.Add((frame, context.ReadPixels()));
+                if (isWanted)
+                {
+                    result.Add((frame, context.ReadPixels()));
+                    next++;
+                }
             }
         }
         finally

@@ -21,13 +21,37 @@ public class HostTests
     }
 
     [Test]
-    public void FrameNIsNUpdatesThenOneRender()
+    public void FrameNIsTheRenderAfterNUpdates()
     {
         var game = new Recorder();
         OffscreenHost.Render(() => game, [0, 3, 10], 16, 16);
         Assert.Multiple(() =>
         {
             Assert.That(game.Calls, Is.EqualTo(new[] { "Initialize", "Resize 16x16", "Render after 0", "Render after 3", "Render after 10", "Shutdown" }));
+            Assert.That(game.Time, Is.EqualTo(10 / 60f).Within(1e-6));
+        });
+    }
+
+    [Test]
+    public void EveryFrameRendersAfterEachUpdateAsTheWindowDoes()
+    {
+        var game = new Recorder();
+        OffscreenHost.Render(() => game, [0, 3], 16, 16, everyFrame: true);
+        Assert.Multiple(() =>
+        {
+            Assert.That(game.Calls, Is.EqualTo(new[] { "Initialize", "Resize 16x16", "Render after 0", "Render after 1", "Render after 2", "Render after 3", "Shutdown" }));
+            Assert.That(game.Time, Is.EqualTo(3 / 60f).Within(1e-6));
+        });
+    }
+
+    [Test]
+    public void OnlyTheWantedFramesAreReadBack()
+    {
+        var game = new Recorder();
+        var frames = OffscreenHost.Render(() => game, [10, 0, 10], 16, 16);
+        Assert.Multiple(() =>
+        {
+            Assert.That(frames.Select(f => f.Frame), Is.EqualTo(new[] { 0, 10 }));
             Assert.That(game.Time, Is.EqualTo(10 / 60f).Within(1e-6));
         });
     }
@@ -95,15 +119,34 @@ public class HostTests
         });
     }
 
-    [Test]
-    public void SameFrameRendersByteIdenticallyTwice()
+    // Goldens already show that renders repeat across processes; these two run every scene in-process.
+    const int ShortRun = 20;
+
+    static IEnumerable<TestCaseData> Scenes() =>
+        GameApplication.SceneCatalog.All.Select(s => new TestCaseData(s.Id).SetName($"{{m}}({s.Id})"));
+
+    [TestCaseSource(nameof(Scenes))]
+    public void SameFrameRendersByteIdenticallyTwice(string sceneId)
     {
-        foreach (var scene in GameApplication.SceneCatalog.All)
-        {
-            int frame = scene.GoldenFrames.Max();
-            var first = TestRender.Frame(scene.Id, frame);
-            var second = TestRender.Frame(scene.Id, frame);
-            Assert.That(second.SameAs(first), Is.True, $"{scene.Id} frame {frame} rendered differently twice");
-        }
+        var scene = GameApplication.SceneCatalog.Find(sceneId);
+        int frame = Math.Min(scene.GoldenFrames.Max(), ShortRun);
+        var first = OffscreenHost.RenderFrame(scene.Create, frame, TestRender.Width, TestRender.Height, scene.Script);
+        var second = OffscreenHost.RenderFrame(scene.Create, frame, TestRender.Width, TestRender.Height, scene.Script);
+        Assert.That(second.SameAs(first), Is.True, $"{sceneId} frame {frame} rendered differently twice");
+    }
+
+    /// <summary>
+    /// The window renders after every update; goldens render only their frame. They agree only if a
+    /// scene's frames leave nothing behind for the next one (GL state, or state changed in Render).
+    /// </summary>
+    [TestCaseSource(nameof(Scenes))]
+    public void RenderingEveryFrameAsTheWindowDoesChangesNothing(string sceneId)
+    {
+        var scene = GameApplication.SceneCatalog.Find(sceneId);
+        int frame = Math.Min(scene.GoldenFrames.Max(), ShortRun);
+        var alone = OffscreenHost.RenderFrame(scene.Create, frame, TestRender.Width, TestRender.Height, scene.Script);
+        var afterEveryFrame = OffscreenHost.Render(scene.Create, [frame], TestRender.Width, TestRender.Height, scene.Script, everyFrame: true)[0].Image;
+        var diff = GameFramework.Imaging.ImageDiff.Compare(alone, afterEveryFrame);
+        Assert.That(GameFramework.Imaging.ImageDiff.Passes(diff), Is.True, $"{sceneId} frame {frame}: {diff.Describe()}");
     }
 }
