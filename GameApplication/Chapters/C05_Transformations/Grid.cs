@@ -1,4 +1,4 @@
-using OpenTK.Graphics.OpenGL;
+using GameFramework;
 
 namespace GameApplication.Chapters.C05_Transformations;
 
@@ -10,35 +10,6 @@ namespace GameApplication.Chapters.C05_Transformations;
 /// </summary>
 public sealed class Grid
 {
-    public void Render()
-    {
-        GL.Color3(0.5f, 0.5f, 0.5f);
-        GL.Begin(PrimitiveType.Lines);
-        for (int x = 0; x < 40; ++x)
-        {
-            float xPos = x * 0.5f - 10.0f;
-            GL.Vertex3(xPos, 0.0f, -10.0f);
-            GL.Vertex3(xPos, 0.0f, 10.0f);
-        }
-        for (int z = 0; z < 40; ++z)
-        {
-            float zPos = z * 0.5f - 10.0f;
-            GL.Vertex3(-10.0f, 0.0f, zPos);
-            GL.Vertex3(10.0f, 0.0f, zPos);
-        }
-        GL.End();
-
-        // The basis vectors, drawn after the grid so they lie on top of its centre lines.
-        GL.Begin(PrimitiveType.Lines);
-        GL.Color3(1.0f, 0.0f, 0.0f);
-        GL.Vertex3(0.0f, 0.0f, 0.0f);
-        GL.Vertex3(1.0f, 0.0f, 0.0f);
-        GL.Color3(0.0f, 1.0f, 0.0f);
-        GL.Vertex3(0.0f, 0.0f, 0.0f);
-        GL.Vertex3(0.0f, 1.0f, 0.0f);
-        GL.Color3(0.0f, 0.0f, 1.0f);
-        GL.Vertex3(0.0f, 0.0f, 0.0f);
-        GL.Vertex3(0.0f, 0.0f, 1.0f);
-        GL.End();
-    }
+    // The chapter 1.6 grid grows a solid floor; both draw the same lines and axes.
+    public void Render() => Primitives.DrawGrid();
 }
