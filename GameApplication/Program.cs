@@ -62,6 +62,8 @@ public static class Program
         var info = new Command("info", "Print GL vendor, renderer and version of the offscreen context.");
         info.SetAction(_ => Info());
         root.Subcommands.Add(info);
+        root.Subcommands.Add(Cli.CheckCommand.Build());
+        root.Subcommands.Add(Cli.GalleryCommand.Build());
         return root;
     }
 
@@ -85,14 +87,16 @@ public static class Program
         var scenes = all ? SceneCatalog.All.ToList() : ids.Select(SceneCatalog.Find).ToList();
         foreach (var frame in frames)
             if (frame < 0) throw new UserError($"--frame {frame} is negative");
+        using var progress = new Progress("render", scenes.Sum(s => (frames.Length > 0 ? frames : s.GoldenFrames).Distinct().Count()));
         foreach (var scene in scenes)
         {
             var wanted = frames.Length > 0 ? frames : scene.GoldenFrames;
+            progress.Working(scene.Id);
             foreach (var (frame, image) in OffscreenHost.Render(scene.Create, wanted, size.Width, size.Height, scene.Script))
             {
                 var path = Path.Combine(outDir, scene.Id, $"frame-{frame}.png");
                 Png.Write(path, image);
-                Console.WriteLine(path);
+                progress.Step(path);
             }
         }
         return 0;

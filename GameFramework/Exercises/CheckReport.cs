@@ -1,0 +1,96 @@
+using System.Net;
+using System.Text;
+using GameFramework.Imaging;
+
+namespace GameFramework.Exercises;
+
+/// <summary>
+/// The instructor's page for a <c>check</c> run: a summary table, then per exercise the prompt (book section
+/// and what the scene teaches), the verdict, and student, reference and diff side by side for every frame.
+/// Written as DIR/index.html with the PNGs in DIR/&lt;id&gt;/.
+/// </summary>
+public static class CheckReport
+{
+    /// <returns>The path of index.html.</returns>
+    /// <exception cref="UserError">The folder cannot be written.</exception>
+    public static string Write(string folder, string title, IReadOnlyList<ExerciseResult> results)
+    {
+        var html = new StringBuilder();
+        html.Append("<!doctype html><html lang=en><meta charset=utf-8>")
+            .Append($"<title>{Encode(title)}</title>")
+            .Append("""
+                <style>
+                body{font-family:system-ui,sans-serif;margin:1.5em;color:#222;max-width:1320px}
+                table.summary{border-collapse:collapse;margin-bottom:2em}
+                table.summary td,table.summary th{border:1px solid #ccc;padding:.3em .6em;text-align:left}
+                .PASS{color:#0a0;font-weight:bold}.FAIL{color:#c00;font-weight:bold}
+                section{border-top:2px solid #ddd;padding-top:.5em;margin-top:1.5em}
+                .prompt{background:#f4f4f4;padding:.5em .8em;border-left:4px solid #5f9ea0}
+                .reason{color:#c00}
+                figure{display:inline-block;margin:.3em}
+                figure img{width:400px;image-rendering:pixelated;border:1px solid #999}
+                figcaption{font-size:.85em;color:#555}
+                .missing{width:400px;height:300px;display:flex;align-items:center;justify-content:center;background:#eee;border:1px dashed #999;color:#777}
+                </style>
+                """);
+        int passed = results.Count(r => r.Passed);
+        html.Append($"<h1>{Encode(title)}</h1><p>{passed} of {results.Count} exercise(s) pass. ")
+            .Append($"A frame passes when at most {ImageDiff.DefaultMaxFraction:P1} of its pixels differ by more than {ImageDiff.DefaultChannelTolerance} in a channel; ")
+            .Append("in the diff, magenta marks the pixels that differ, grey is the reference dimmed.</p>");
+
+        html.Append("<table class=summary><tr><th>exercise</th><th>section</th><th>student</th><th>result</th><th>matching</th><th>worst delta</th><th>reason</th></tr>");
+        foreach (var r in results)
+        {
+            string verdict = r.Passed ? "PASS" : "FAIL";
+            html.Append($"<tr><td><a href=\"#{Encode(r.Exercise.Id)}\">{Encode(r.Exercise.Id)}</a></td>")
+                .Append($"<td>{Encode(r.Exercise.Section)} {Encode(r.Exercise.SectionTitle)}</td><td>{Encode(r.StudentName)}</td>")
+                .Append($"<td class={verdict}>{verdict}</td>")
+                .Append($"<td>{(r.Failure == null ? r.MatchingFraction.ToString("P3") : "–")}</td>")
+                .Append($"<td>{(r.Failure == null ? r.WorstDelta.ToString() : "–")}</td>")
+                .Append($"<td class=reason>{Encode(r.Failure ?? "")}</td></tr>");
+        }
+        html.Append("</table>");
+
+        foreach (var r in results)
+        {
+            var s = r.Exercise;
+            string verdict = r.Passed ? "PASS" : "FAIL";
+            html.Append($"<section id=\"{Encode(s.Id)}\"><h2><span class={verdict}>{verdict}</span> {Encode(s.Id)} — {Encode(s.Title)}</h2>")
+                .Append($"<div class=prompt><b>Book {Encode(s.Section)} {Encode(s.SectionTitle)}.</b> {Encode(s.Teaches)}")
+                .Append(s.Keys.Length > 0 ? $"<br><b>Keys:</b> {Encode(s.Keys)}" : "")
+                .Append("</div>")
+                .Append($"<p>Student: <code>{Encode(r.StudentName)}</code>. {(r.Failure != null ? $"<span class=reason>{Encode(r.Failure)}</span>" : Encode(r.Describe()))}</p>");
+            foreach (var f in r.Frames)
+            {
+                html.Append($"<h3>frame {f.Frame}{(f.Diff != null ? $": {Encode(f.Diff.Describe())}" : "")}</h3>")
+                    .Append(Figure(folder, s.Id, f.Frame, "student", f.Student, "student"))
+                    .Append(Figure(folder, s.Id, f.Frame, "reference", f.Reference, "reference"))
+                    .Append(Figure(folder, s.Id, f.Frame, "diff", f.Diff?.DiffImage, "diff (magenta = differs)"));
+            }
+            html.Append("</section>");
+        }
+        html.Append("</html>\n");
+
+        string page = Path.Combine(folder, "index.html");
+        try
+        {
+            Directory.CreateDirectory(folder);
+            File.WriteAllText(page, html.ToString());
+        }
+        catch (Exception e) when (e is IOException or UnauthorizedAccessException)
+        {
+            throw new UserError($"{page}: cannot write the report ({e.Message})");
+        }
+        return page;
+    }
+
+    static string Figure(string folder, string id, int frame, string kind, RgbaImage? image, string caption)
+    {
+        if (image == null) return $"<figure><div class=missing>no {Encode(kind)} image</div><figcaption>{Encode(caption)}</figcaption></figure>";
+        string relative = $"{id}/frame-{frame}.{kind}.png";
+        Png.Write(Path.Combine(folder, id, $"frame-{frame}.{kind}.png"), image);
+        return $"<figure><img src=\"{Encode(relative)}\" alt=\"{Encode(kind)} frame {frame}\"><figcaption>{Encode(caption)}</figcaption></figure>";
+    }
+
+    static string Encode(string text) => WebUtility.HtmlEncode(text);
+}

@@ -1,0 +1,104 @@
+using GameFramework.Hosting;
+using GameFramework.Imaging;
+
+namespace GameFramework.Exercises;
+
+/// <summary>One golden frame of an exercise: the student's render (none when it failed), the reference's, their diff.</summary>
+public sealed record FrameComparison(int Frame, RgbaImage? Student, RgbaImage? Reference, DiffResult? Diff);
+
+/// <summary>The verdict on one exercise.</summary>
+/// <param name="Failure">Why the student's scene could not be compared (threw, GL error, timed out, missing); null when it rendered.</param>
+public sealed record ExerciseResult(SceneInfo Exercise, string StudentName, bool Passed, string? Failure, IReadOnlyList<FrameComparison> Frames)
+{
+    /// <summary>Fraction of pixels, over all frames, within the channel tolerance; 0 when nothing was compared.</summary>
+    public double MatchingFraction
+    {
+        get
+        {
+            var diffs = Frames.Where(f => f.Diff != null).Select(f => f.Diff!).ToList();
+            long total = diffs.Sum(d => (long)d.TotalPixels);
+            return total == 0 || Failure != null ? 0 : 1 - diffs.Sum(d => (long)d.DifferingPixels) / (double)total;
+        }
+    }
+
+    /// <summary>The largest channel difference over all frames (255 when nothing was compared).</summary>
+    public int WorstDelta => Failure != null || Frames.All(f => f.Diff == null) ? 255 : Frames.Where(f => f.Diff != null).Max(f => f.Diff!.WorstDelta);
+
+    /// <summary>"98.750% matching, worst delta 255 at (120,40) in frame 30", or the failure.</summary>
+    public string Describe()
+    {
+        if (Failure != null) return Failure;
+        var worst = Frames.Where(f => f.Diff != null).MaxBy(f => f.Diff!.WorstDelta)!;
+        string where = worst.Diff!.WorstDelta == 0 ? "" : $" at ({worst.Diff.WorstX},{worst.Diff.WorstY}) in frame {worst.Frame}";
+        string sizes = Frames.Select(f => f.Diff!.SizeMismatch).FirstOrDefault(s => s != null) is { } mismatch ? $"; {mismatch}" : "";
+        return $"{MatchingFraction:P3} matching, worst delta {WorstDelta}{where}{sizes}";
+    }
+}
+
+/// <summary>
+/// Renders a student's implementation of an exercise offscreen at the reference scene's golden frames, with
+/// the reference's input script, and compares it with a fresh render of the reference (never with files on
+/// disk, which may be stale). Each render runs on its own thread with its own OSMesa context, so a scene that
+/// hangs is abandoned after a time limit and the next exercise still runs.
+/// </summary>
+public static class ExerciseChecker
+{
+    public const int Width = 400, Height = 300;
+    public static readonly TimeSpan DefaultTimeout = TimeSpan.FromSeconds(60);
+
+    public static ExerciseResult Check(SceneInfo exercise, ExerciseImplementation student, TimeSpan timeout,
+        int channelTolerance = ImageDiff.DefaultChannelTolerance, double maxFraction = ImageDiff.DefaultMaxFraction)
+    {
+        var frames = exercise.GoldenFrames.Distinct().Order().ToArray();
+        var reference = RenderOnOwnThread(exercise.Create, frames, exercise.Script, timeout);
+        if (reference.Failure != null)
+            return new(exercise, student.Name, false, $"the reference scene itself failed: {reference.Failure}", []);
+        if (student.Create == null)
+            return new(exercise, student.Name, false, student.Problem, Frames(frames, reference.Images, null));
+
+        var rendered = RenderOnOwnThread(student.Create, frames, exercise.Script, timeout);
+        if (rendered.Failure != null)
+            return new(exercise, student.Name, false, rendered.Failure, Frames(frames, reference.Images, null));
+
+        var compared = Frames(frames, reference.Images, rendered.Images)
+            .Select(f => f with { Diff = ImageDiff.Compare(f.Reference!, f.Student!, channelTolerance) }).ToList();
+        bool passed = compared.All(f => ImageDiff.Passes(f.Diff!, maxFraction));
+        return new(exercise, student.Name, passed, null, compared);
+    }
+
+    static List<FrameComparison> Frames(int[] frames, IReadOnlyList<(int Frame, RgbaImage Image)>? reference, IReadOnlyList<(int Frame, RgbaImage Image)>? student) =>
+        frames.Select(n => new FrameComparison(n,
+            student?.First(s => s.Frame == n).Image, reference?.First(r => r.Frame == n).Image, null)).ToList();
+
+    /// <summary>The frames, or why there are none.</summary>
+    public sealed record RenderOutcome(IReadOnlyList<(int Frame, RgbaImage Image)>? Images, string? Failure);
+
+    /// <summary>
+    /// Renders on a new background thread (an OSMesa context is current on one thread only, so the thread
+    /// makes its own) and waits at most <paramref name="timeout"/>. A thread that does not finish is left
+    /// behind; being a background thread, it does not keep the process alive.
+    /// </summary>
+    /// <exception cref="EnvironmentError">The machine cannot render at all (no libOSMesa): no exercise can be checked.</exception>
+    public static RenderOutcome RenderOnOwnThread(Func<Game> create, int[] frames, InputScript? script, TimeSpan timeout)
+    {
+        IReadOnlyList<(int, RgbaImage)>? images = null;
+        Exception? error = null;
+        var thread = new Thread(() =>
+        {
+            try { images = OffscreenHost.Render(create, frames, Width, Height, script); }
+            catch (Exception e) { error = e; } // handed to the checking thread below
+        }) { IsBackground = true, Name = "exercise render" };
+        thread.Start();
+        if (!thread.Join(timeout))
+            return new(null, $"timed out: no result after {timeout.TotalSeconds:0.###} s (a loop that never ends in Initialize, Update or Render?)");
+        if (error is EnvironmentError) throw error;
+        if (error is System.Reflection.TargetInvocationException { InnerException: { } inner }) error = inner;
+        return error == null ? new(images, null) : new(null, Explain(error));
+    }
+
+    static string Explain(Exception e) => e switch
+    {
+        GLErrorException => e.Message,
+        _ => $"threw {e.GetType().Name}: {e.Message}" + (e.TargetSite is { } site ? $" (in {site.DeclaringType?.Name}.{site.Name})" : ""),
+    };
+}

@@ -1,0 +1,122 @@
+using System.Reflection;
+using System.Runtime.Loader;
+
+namespace GameFramework.Exercises;
+
+/// <summary>A student's implementation of one exercise: a way to make it, or why there is none.</summary>
+public sealed record ExerciseImplementation(string Id, string Name, Func<Game>? Create, string? Problem);
+
+/// <summary>
+/// Finds the <see cref="ExerciseAttribute"/>-marked <see cref="Game"/> classes of an assembly: the in-tree
+/// starters of GameApplication, or a student's own assembly built against GameFramework.
+/// </summary>
+public sealed class ExerciseDiscovery
+{
+    readonly Dictionary<string, List<Type>> byId;
+
+    public Assembly Assembly { get; }
+
+    /// <summary>Every id some class of the assembly is marked with.</summary>
+    public IReadOnlyCollection<string> Ids => byId.Keys;
+
+    public ExerciseDiscovery(Assembly assembly)
+    {
+        Assembly = assembly;
+        Type[] types;
+        try { types = assembly.GetTypes(); }
+        catch (ReflectionTypeLoadException e)
+        {
+            string cause = e.LoaderExceptions.FirstOrDefault(x => x != null)?.Message ?? e.Message;
+            throw new UserError($"{assembly.Location}: cannot load its classes ({cause})");
+        }
+        byId = types
+            .Select(t => (Type: t, Attribute: t.GetCustomAttribute<ExerciseAttribute>()))
+            .Where(x => x.Attribute != null)
+            .GroupBy(x => x.Attribute!.Id, x => x.Type)
+            .ToDictionary(g => g.Key, g => g.OrderBy(t => t.FullName, StringComparer.Ordinal).ToList());
+    }
+
+    /// <summary>The implementation of <paramref name="id"/>, or the reason it cannot be run.</summary>
+    public ExerciseImplementation Find(string id)
+    {
+        string where = Assembly.GetName().Name ?? Assembly.Location;
+        if (!byId.TryGetValue(id, out var types))
+            return new(id, where, null, $"no class in {where} is marked [Exercise(\"{id}\")]");
+        if (types.Count > 1)
+            return new(id, where, null, $"several classes in {where} are marked [Exercise(\"{id}\")]: {string.Join(", ", types.Select(t => t.FullName))}");
+        var type = types[0];
+        string name = type.FullName ?? type.Name;
+        if (!typeof(Game).IsAssignableFrom(type))
+            return new(id, name, null, type.IsSubclassOfGameNamed()
+                ? $"{name} derives from a GameFramework.Game of another copy of GameFramework.dll than the one running the check"
+                : $"{name} is marked [Exercise(\"{id}\")] but is not a GameFramework.Game subclass");
+        if (type.IsAbstract || type.ContainsGenericParameters)
+            return new(id, name, null, $"{name} is abstract or generic: the checker cannot create it");
+        var constructor = type.GetConstructor(Type.EmptyTypes);
+        if (constructor == null)
+            return new(id, name, null, $"{name} has no public parameterless constructor");
+        return new(id, name, () => (Game)constructor.Invoke(null), null);
+    }
+
+    static readonly HashSet<string> ResolveFolders = [];
+
+    /// <summary>
+    /// Loads a student's assembly into the default load context, so that its references to GameFramework
+    /// (and OpenTK) bind to the copies already running and its Game subclasses are our Game.
+    /// </summary>
+    /// <exception cref="UserError">The file is missing or is not a .NET assembly; the message names it.</exception>
+    public static Assembly LoadAssembly(string path)
+    {
+        string full = Path.GetFullPath(path);
+        if (!File.Exists(full)) throw new UserError($"{path}: no such file (--assembly wants the student's built .dll)");
+        AssemblyName name;
+        try { name = AssemblyName.GetAssemblyName(full); }
+        catch (Exception e) when (e is BadImageFormatException or FileLoadException)
+        {
+            throw new UserError($"{path}: not a .NET assembly ({e.Message})");
+        }
+
+        var loaded = AssemblyLoadContext.Default.Assemblies.FirstOrDefault(a => a.GetName().Name == name.Name);
+        if (loaded != null)
+        {
+            if (string.Equals(Path.GetFullPath(loaded.Location), full, StringComparison.Ordinal)) return loaded;
+            throw new UserError($"{path}: an assembly named {name.Name} is already loaded from {loaded.Location}; give the student's project another name");
+        }
+
+        lock (ResolveFolders)
+        {
+            // The student's own dependencies (other than GameFramework, OpenTK, ... which the default
+            // context already has) are looked up next to the student's assembly.
+            if (ResolveFolders.Count == 0) AssemblyLoadContext.Default.Resolving += ResolveNextToStudent;
+            ResolveFolders.Add(Path.GetDirectoryName(full)!);
+        }
+        try { return AssemblyLoadContext.Default.LoadFromAssemblyPath(full); }
+        catch (Exception e) when (e is BadImageFormatException or FileLoadException)
+        {
+            throw new UserError($"{path}: cannot load the assembly ({e.Message})");
+        }
+    }
+
+    static Assembly? ResolveNextToStudent(AssemblyLoadContext context, AssemblyName name)
+    {
+        string[] folders;
+        lock (ResolveFolders) folders = [.. ResolveFolders];
+        foreach (var folder in folders)
+        {
+            string candidate = Path.Combine(folder, name.Name + ".dll");
+            if (File.Exists(candidate)) return context.LoadFromAssemblyPath(candidate);
+        }
+        return null;
+    }
+}
+
+static class TypeNames
+{
+    /// <summary>True when some base class is called GameFramework.Game (from another load of the assembly).</summary>
+    public static bool IsSubclassOfGameNamed(this Type type)
+    {
+        for (var t = type.BaseType; t != null; t = t.BaseType)
+            if (t.FullName == typeof(Game).FullName) return true;
+        return false;
+    }
+}
