@@ -64,6 +64,7 @@ public static class Program
         root.Subcommands.Add(info);
         root.Subcommands.Add(Cli.CheckCommand.Build());
         root.Subcommands.Add(Cli.GalleryCommand.Build());
+        root.Subcommands.Add(Cli.DocsCommand.Build());
         return root;
     }
 
