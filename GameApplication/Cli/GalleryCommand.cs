@@ -87,8 +87,8 @@ public static class GalleryCommand
             h2{border-bottom:2px solid #5f9ea0;padding-bottom:.2em;margin-top:1.6em}
             h3{margin:.9em 0 .4em;color:#355}
             .cards{display:flex;flex-wrap:wrap;gap:12px}
-            .card{width:300px;background:#fff;border:1px solid #ccc;border-radius:6px;padding:8px;font-size:.85em}
-            .card img.thumb{width:300px;height:225px;display:block;border:1px solid #999}
+            .card{width:240px;background:#fff;border:1px solid #ccc;border-radius:6px;padding:8px;font-size:.85em}
+            .card img.thumb{width:240px;height:180px;display:block;border:1px solid #999}
             .card code{font-weight:bold}
             .strip{display:flex;gap:3px;margin-top:4px}
             .strip figure{margin:0;text-align:center;font-size:.75em;color:#555}
