@@ -27,10 +27,10 @@ public static class CheckReport
                 section{border-top:2px solid #ddd;padding-top:.5em;margin-top:1.5em}
                 .prompt{background:#f4f4f4;padding:.5em .8em;border-left:4px solid #5f9ea0}
                 .reason{color:#c00}
-                figure{display:inline-block;margin:.3em}
-                figure img{width:400px;image-rendering:pixelated;border:1px solid #999}
+                figure{display:inline-block;margin:.2em;vertical-align:top}
+                figure img{width:388px;image-rendering:pixelated;border:1px solid #999}
                 figcaption{font-size:.85em;color:#555}
-                .missing{width:400px;height:300px;display:flex;align-items:center;justify-content:center;background:#eee;border:1px dashed #999;color:#777}
+                .missing{width:388px;height:291px;display:flex;align-items:center;justify-content:center;background:#eee;border:1px dashed #999;color:#777}
                 </style>
                 """);
         int passed = results.Count(r => r.Passed);
@@ -43,7 +43,7 @@ public static class CheckReport
         {
             string verdict = r.Passed ? "PASS" : "FAIL";
             html.Append($"<tr><td><a href=\"#{Encode(r.Exercise.Id)}\">{Encode(r.Exercise.Id)}</a></td>")
-                .Append($"<td>{Encode(r.Exercise.Section)} {Encode(r.Exercise.SectionTitle)}</td><td>{Encode(r.StudentName)}</td>")
+                .Append($"<td>{Encode(r.Exercise.Section)} {Encode(r.Exercise.SectionTitle)}</td><td>{Encode(r.StudentName.Split('.')[^1])}</td>")
                 .Append($"<td class={verdict}>{verdict}</td>")
                 .Append($"<td>{(r.Failure == null ? r.MatchingFraction.ToString("P3") : "–")}</td>")
                 .Append($"<td>{(r.Failure == null ? r.WorstDelta.ToString() : "–")}</td>")
