@@ -85,7 +85,9 @@ public static class GalleryCommand
             body{font-family:system-ui,sans-serif;margin:1.5em;color:#222;background:#fafafa}
             nav a{margin-right:1em}
             h2{border-bottom:2px solid #5f9ea0;padding-bottom:.2em;margin-top:1.6em}
-            h3{margin:.9em 0 .4em;color:#355}
+            h3{margin:.6em 0 .4em;color:#355;font-size:1em}
+            .chapter{display:flex;flex-wrap:wrap;gap:0 18px;align-items:flex-start}
+            .section{max-width:100%}
             .cards{display:flex;flex-wrap:wrap;gap:12px}
             .card{width:240px;background:#fff;border:1px solid #ccc;border-radius:6px;padding:8px;font-size:.85em}
             .card img.thumb{width:240px;height:180px;display:block;border:1px solid #999}
@@ -108,12 +110,15 @@ public static class GalleryCommand
                 ? $" <small><a href=\"{Encode(Relative(outDir, docsPage))}\">chapter page</a></small>"
                 : " <small>(no chapter page yet)</small>";
             html.Append($"<h2 id=\"chapter-{Encode(chapter.Key)}\">{Encode(chapter.Key)} {Encode(ChapterTitle(chapter.Key))}{docsLink}</h2>");
+            // Sections flow side by side, so a chapter of many one-scene sections stays compact.
+            html.Append("<div class=chapter>");
             foreach (var section in chapter.GroupBy(c => (c.Scene.Section, c.Scene.SectionTitle)))
             {
-                html.Append($"<h3>{Encode(section.Key.Section)} {Encode(section.Key.SectionTitle)}</h3><div class=cards>");
+                html.Append($"<div class=section><h3>{Encode(section.Key.Section)} {Encode(section.Key.SectionTitle)}</h3><div class=cards>");
                 foreach (var card in section) html.Append(CardHtml(card, outDir, docsPage));
-                html.Append("</div>");
+                html.Append("</div></div>");
             }
+            html.Append("</div>");
         }
         return html.Append("</html>\n").ToString();
     }
