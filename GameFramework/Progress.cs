@@ -85,8 +85,9 @@ public sealed class Progress : IDisposable
 
     static int TerminalWidth()
     {
-        try { return Console.IsOutputRedirected ? 120 : Math.Max(Console.WindowWidth, 20); }
-        catch (IOException) { return 120; }
+        // A terminal that reports no size (a bare pty) gets the classic 80 columns.
+        try { return !Console.IsOutputRedirected && Console.WindowWidth > 0 ? Console.WindowWidth : 80; }
+        catch (IOException) { return 80; }
     }
 
     /// <summary>Removes the bar, leaving only the result lines.</summary>

@@ -51,6 +51,7 @@ public static class CheckCommand
         string who = reference ? "the reference solutions" : assemblyPath != null ? Path.GetFileName(assemblyPath) : "the in-tree starters";
         var timeout = TimeSpan.FromSeconds(timeoutSeconds);
         var results = new List<ExerciseResult>();
+        int idWidth = exercises.Max(e => e.Id.Length);
         using (var progress = new Progress("check", exercises.Count))
         {
             foreach (var exercise in exercises)
@@ -61,7 +62,7 @@ public static class CheckCommand
                     : discovery.Find(exercise.Id);
                 var result = ExerciseChecker.Check(exercise, student, timeout);
                 results.Add(result);
-                progress.Step(FormatLine(result));
+                progress.Step(FormatLine(result, idWidth));
             }
         }
         string page = CheckReport.Write(outDir, $"Exercise check: {who}", results);
@@ -70,7 +71,7 @@ public static class CheckCommand
         return passed == results.Count ? 0 : 1;
     }
 
-    public static string FormatLine(ExerciseResult r) => $"{(r.Passed ? "PASS" : "FAIL")}  {r.Exercise.Id,-28}  {r.Describe()}";
+    public static string FormatLine(ExerciseResult r, int idWidth = 0) => $"{(r.Passed ? "PASS" : "FAIL")}  {r.Exercise.Id.PadRight(idWidth)}  {r.Describe()}";
 
     /// <exception cref="UserError">Unknown id, or a scene that is not an exercise.</exception>
     static SceneInfo FindExercise(string id)
