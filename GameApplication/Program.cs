@@ -65,6 +65,9 @@ public static class Program
         root.Subcommands.Add(Cli.CheckCommand.Build());
         root.Subcommands.Add(Cli.GalleryCommand.Build());
         root.Subcommands.Add(Cli.DocsCommand.Build());
+        root.Subcommands.Add(Cli.ObjInfoCommand.Create());
+        root.Subcommands.Add(Cli.ViewCommand.Create());
+        root.Subcommands.Add(Cli.BenchCommand.Create());
         return root;
     }
 
