@@ -1,0 +1,42 @@
+using GameApplication.Chapters.C05_Transformations;
+using GameFramework;
+using GameFramework.Exercises;
+using OpenTK.Graphics.OpenGL;
+
+namespace GameApplication.Exercises;
+
+/// <summary>
+/// Starter for the exercise <c>mr-roboto</c> (book 1.5.9 Mr.Roboto):
+/// Complete Mr.Roboto's walk: give every limb a pivot (translate the limb's top to the origin, rotate,
+/// translate back) so arms swing about the shoulders and legs about the hips.
+/// Check it against the reference with
+/// <c>dotnet run --project GameApplication -- check mr-roboto</c> (see docs/exercises.md).
+/// </summary>
+[Exercise("mr-roboto")]
+public class MrRobotoExercise : MatrixScene
+{
+    Grid grid = null!;
+
+    public override void Initialize()
+    {
+        grid = new Grid();
+        GL.Enable(EnableCap.DepthTest);
+    }
+
+    public override void Update(float dTime)
+    {
+        // Animate with dTime only (never a clock), so the checker sees the same frames as the reference.
+    }
+
+    public override void Render()
+    {
+        GL.MatrixMode(MatrixMode.Projection);
+        GL.LoadIdentity();
+        Perspective(60.0f, (float)Width / (float)Height, 0.01f, 1000.0f);
+        GL.MatrixMode(MatrixMode.Modelview);
+        GL.LoadIdentity();
+        LookAt(10.0f, 5.0f, 15.0f, 0.0f, 0.0f, 0.0f, 0.0f, 1.0f, 0.0f);
+        grid.Render();
+        // Your scene here.
+    }
+}

@@ -1,0 +1,42 @@
+using GameApplication.Chapters.C05_Transformations;
+using GameFramework;
+using GameFramework.Exercises;
+using OpenTK.Graphics.OpenGL;
+
+namespace GameApplication.Exercises;
+
+/// <summary>
+/// Starter for the exercise <c>parent-child</c> (book 1.5.9.1 Parent Child):
+/// To the sun, Mars, Phobos and Deimos hierarchy add Earth and its moon: push each child inside its
+/// parent's frame.
+/// Check it against the reference with
+/// <c>dotnet run --project GameApplication -- check parent-child</c> (see docs/exercises.md).
+/// </summary>
+[Exercise("parent-child")]
+public class ParentChildExercise : MatrixScene
+{
+    Grid grid = null!;
+
+    public override void Initialize()
+    {
+        grid = new Grid();
+        GL.Enable(EnableCap.DepthTest);
+    }
+
+    public override void Update(float dTime)
+    {
+        // Animate with dTime only (never a clock), so the checker sees the same frames as the reference.
+    }
+
+    public override void Render()
+    {
+        GL.MatrixMode(MatrixMode.Projection);
+        GL.LoadIdentity();
+        Perspective(60.0f, (float)Width / (float)Height, 0.01f, 1000.0f);
+        GL.MatrixMode(MatrixMode.Modelview);
+        GL.LoadIdentity();
+        LookAt(10.0f, 5.0f, 15.0f, 0.0f, 0.0f, 0.0f, 0.0f, 1.0f, 0.0f);
+        grid.Render();
+        // Your scene here.
+    }
+}

@@ -1,0 +1,25 @@
+using GameFramework;
+using GameFramework.Exercises;
+using OpenTK.Graphics.OpenGL;
+
+namespace GameApplication.Exercises;
+
+/// <summary>
+/// Starter for the exercise <c>polygon-smooth</c> (book 1.4.7 Polygons, On your own):
+/// Disable polygon smoothing (EnableCap.PolygonSmooth) and draw a triangle on the left; enable it and
+/// draw one on the right. Use GL.IsEnabled to check the state.
+/// Check it against the reference with
+/// <c>dotnet run --project GameApplication -- check polygon-smooth</c> (see docs/exercises.md).
+/// </summary>
+[Exercise("polygon-smooth")]
+public class PolygonSmoothExercise : Game
+{
+    public override void Initialize()
+    {
+    }
+
+    public override void Render()
+    {
+        // Your drawing here. The host has cleared the screen to CadetBlue and reset the matrices.
+    }
+}

@@ -1,0 +1,24 @@
+using GameFramework;
+using GameFramework.Exercises;
+using OpenTK.Graphics.OpenGL;
+
+namespace GameApplication.Exercises;
+
+/// <summary>
+/// Starter for the exercise <c>textured-planes-mipmapped</c> (book 1.8.10 Mip Mapping):
+/// Follow along: add LinearMipmapLinear filtering and GL.GenerateMipmap to the TexturedPlanes textures.
+/// Check it against the reference with
+/// <c>dotnet run --project GameApplication -- check textured-planes-mipmapped</c> (see docs/exercises.md).
+/// </summary>
+[Exercise("textured-planes-mipmapped")]
+public class TexturedPlanesMipmappedExercise : Game
+{
+    public override void Initialize()
+    {
+    }
+
+    public override void Render()
+    {
+        // Your drawing here. The host has cleared the screen to CadetBlue and reset the matrices.
+    }
+}
