@@ -40,7 +40,7 @@ public static class CheckCommand
         if (reference && assemblyPath != null) throw new UserError("--reference checks the reference solutions; it does not take --assembly");
         if (!(timeoutSeconds > 0)) throw new UserError($"--timeout {timeoutSeconds} must be a positive number of seconds");
         var assembly = assemblyPath != null ? ExerciseDiscovery.LoadAssembly(assemblyPath) : StarterAssembly;
-        var exercises = all ? Exercises : ids.Select(FindExercise).ToList();
+        var exercises = all ? Exercises : ids.Distinct().Select(FindExercise).ToList();
         if (exercises.Count == 0) throw new UserError("the catalogue has no exercises yet");
 
         var discovery = new ExerciseDiscovery(assembly);
