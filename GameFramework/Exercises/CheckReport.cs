@@ -76,12 +76,25 @@ public static class CheckReport
         {
             Directory.CreateDirectory(folder);
             File.WriteAllText(page, html.ToString());
+            File.WriteAllText(Path.Combine(folder, "summary.csv"), Csv(results));
         }
         catch (Exception e) when (e is IOException or UnauthorizedAccessException)
         {
             throw new UserError($"{page}: cannot write the report ({e.Message})");
         }
         return page;
+    }
+
+    /// <summary>One row per exercise, for marking many students in a spreadsheet.</summary>
+    public static string Csv(IReadOnlyList<ExerciseResult> results)
+    {
+        static string Field(string text) => text.Contains(',') || text.Contains('"') ? $"\"{text.Replace("\"", "\"\"")}\"" : text;
+        var csv = new StringBuilder("exercise,section,student,result,matching,worst_delta,reason\n");
+        foreach (var r in results)
+            csv.Append(string.Join(',', Field(r.Exercise.Id), Field(r.Exercise.Section), Field(r.StudentName), r.Passed ? "PASS" : "FAIL",
+                r.Failure == null ? r.MatchingFraction.ToString("0.000000", System.Globalization.CultureInfo.InvariantCulture) : "",
+                r.Failure == null ? r.WorstDelta.ToString(System.Globalization.CultureInfo.InvariantCulture) : "", Field(r.Failure ?? ""))).Append('\n');
+        return csv.ToString();
     }
 
     static string Figure(string folder, string id, int frame, string kind, RgbaImage? image, string caption)

@@ -149,6 +149,14 @@ public class ExerciseCheckerTests
                 Assert.That(File.Exists(Path.Combine(folder, Id, $"frame-5.{kind}.png")), Is.True, kind);
             }
         });
+        var csv = File.ReadAllLines(Path.Combine(folder, "summary.csv"));
+        Assert.That(csv, Is.EqualTo(new[]
+        {
+            "exercise,section,student,result,matching,worst_delta,reason",
+            $"{Id},9.9.1,reference,PASS,1.000000,0,",
+            $"{Id},9.9.1,WrongLight,FAIL,{results[1].MatchingFraction.ToString("0.000000", System.Globalization.CultureInfo.InvariantCulture)},{results[1].WorstDelta},",
+            $"{Id},9.9.1,Throwing,FAIL,,,threw InvalidOperationException: student bug in Update (in Throwing.Update)",
+        }));
         var diff = Png.Read(Path.Combine(folder, Id, "frame-0.diff.png"));
         var (x, y) = TestRender.NdcToPixel(LightX, 0);
         Pixels.AssertColor(diff, x, y, (255, 0, 255), 0, "the last written diff is the wrong light's");
