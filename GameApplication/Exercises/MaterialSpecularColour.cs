@@ -7,8 +7,8 @@ namespace GameApplication.Exercises;
 
 /// <summary>
 /// Starter for the exercise <c>material-specular-colour</c> (book 1.6.7.3 Specular, On your own):
-/// With the green specular light, give all three spheres shininess 16 and material specular black,
-/// 0.5 grey and white.
+/// Keep part 1's green specular light (the light's specular green after base.Initialize()), then give
+/// all three spheres shininess 16 and material specular black, 0.5 grey and white.
 /// Check it against the reference with
 /// <c>dotnet run --project GameApplication -- check material-specular-colour</c> (see docs/exercises.md).
 /// </summary>
