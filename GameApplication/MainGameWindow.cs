@@ -50,7 +50,10 @@ public sealed class MainGameWindow : GameWindow
         MouseMove += (_, e) => (mouseX, mouseY) = (e.X, e.Y);
     }
 
-    SceneInfo Scene => SceneCatalog.All[sceneIndex];
+    // A scene that is not in the catalogue (the OBJ viewer of `view FILE`), shown until PageUp/PageDown.
+    SceneInfo? outsideScene;
+
+    SceneInfo Scene => outsideScene ?? SceneCatalog.All[sceneIndex];
 
     bool showingKeys;
 
@@ -74,7 +77,8 @@ public sealed class MainGameWindow : GameWindow
         GameFramework.Native.OpenTKNative.Install();
         try
         {
-            Window = new MainGameWindow(SceneCatalog.IndexOf(scene));
+            int index = SceneCatalog.IndexOf(scene);
+            Window = new MainGameWindow(Math.Max(index, 0)) { outsideScene = index < 0 ? scene : null };
             return Window;
         }
         catch (Exception e) when (e is not OutOfMemoryException)
@@ -126,6 +130,7 @@ public sealed class MainGameWindow : GameWindow
     void SwitchTo(int index)
     {
         StopScene();
+        if (index != sceneIndex) outsideScene = null;
         sceneIndex = (index % SceneCatalog.All.Count + SceneCatalog.All.Count) % SceneCatalog.All.Count;
         StartScene();
     }
@@ -203,10 +208,11 @@ public sealed class MainGameWindow : GameWindow
         scripted.Start(ClientSize.Width, ClientSize.Height);
         GLCheck.ThrowIfError("Initialize and Resize");
         RgbaImage? last = null;
-        for (int i = 1; i <= frames; i++)
+        // Frame 0 is the render before any update, as in the offscreen host.
+        for (int i = 0; i <= frames; i++)
         {
             ProcessEvents();
-            scripted.Update(SceneDriver.FixedTimestep, script.FrameAt(i));
+            if (i > 0) scripted.Update(SceneDriver.FixedTimestep, script.FrameAt(i));
             scripted.Render();
             GLCheck.ThrowIfError($"rendering frame {i}");
             if (i == frames) last = FrameCapture.Read(ClientSize.Width, ClientSize.Height);

@@ -129,6 +129,10 @@ public sealed class Matrix4
         return r.W == 1f ? r.Xyz : r.Xyz / r.W;
     }
 
+    /// <summary>A point transformed as by <see cref="MultiplyPoint"/>; the book writes
+    /// <c>Matrix4.Inverse(View) * new Vector3(0, 0, 0)</c> for the camera position.</summary>
+    public static Vector3 operator *(Matrix4 m, Vector3 point) => MultiplyPoint(m, point);
+
     /// <summary>Transforms a direction (w = 0): the upper 3x3 only, translation ignored.</summary>
     public static Vector3 MultiplyVector(Matrix4 m, Vector3 direction) =>
         Transform(m, new Vector4(direction, 0f)).Xyz;
@@ -348,7 +352,7 @@ public sealed class Matrix4
             throw new ArgumentException($"LookAt: the camera position {position} and the target {target} coincide");
         Vector3 cameraForward = Vector3.Normalize(toTarget);
         Vector3 side = Vector3.Cross(cameraForward, worldUp);
-        // Tolerance is relative: up and forward at less than about 0.06 degrees apart give no usable right axis.
+        // |forward × up| = |up|·sin(angle): below 1e-6 (0.00006°) there is no usable right axis.
         if (!(side.Length > 1e-6f * worldUp.Length))
             throw new ArgumentException($"LookAt: the up vector {worldUp} is zero or parallel to the view direction {cameraForward}");
         Vector3 cameraRight = Vector3.Normalize(side);

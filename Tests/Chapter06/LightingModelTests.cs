@@ -1,8 +1,7 @@
 using GameApplication;
 using GameFramework;
-using GameFramework.Hosting;
+using Tests.Support;
 using GameFramework.Imaging;
-using NUnit.Framework;
 
 namespace Tests.Chapter06;
 
@@ -73,6 +72,40 @@ public class LightingModelTests
             Probe.Object("torus", 0.8, 2.5, -2.1));
     }
 
+    /// <summary>
+    /// The probes tell the book's mistakes from the right answer: a light set in Initialize taken as a world
+    /// direction, or a torus with normalised-position normals, would predict colours the render does not have.
+    /// </summary>
+    [Test]
+    public void ProbesDistinguishEyeSpaceLightsAndTrueTorusNormals()
+    {
+        var camera = OracleCamera.Orbit(90);
+        var image = Render("directional-one-light", 90);
+        var worldLight = D1Light with { Position = (camera.DirectionToEye(new V3(0, 0.5, 0.5)), 0) };
+        var right = TestScene(camera, 0, [D1Light]);
+        var wrong = TestScene(camera, 0, [worldLight]);
+        var (x, y, hit) = FindPixel(right, Probe.Object("cube", -1, 0.5, -0.5));
+        var wrongColour = wrong.Predict(x, y)!.Colour.ToBytes();
+        TestContext.Out.WriteLine($"cube at ({x},{y}): eye-space light {hit.Colour.ToBytes()}, world-space light {wrongColour}, rendered {image[x, y]}");
+        Assert.That(Math.Abs(image[x, y].B - wrongColour.B), Is.GreaterThan(20), "a world-space light would light the cube's face differently");
+
+        // The lower inside of the torus ring faces up into the hole: lit from above with the true normal, dark
+        // if the normal were the vertex position's direction from the torus centre.
+        var frame0 = OracleCamera.Orbit(0);
+        var torusTriangles = Primitives.TorusTriangles();
+        var centre = new V3(0, 2.5, -2);
+        var trueTorus = OracleMesh.From("torus", torusTriangles, centre, OracleMaterial.Default, [D1Light]);
+        var positionNormals = trueTorus with { Normals = [.. trueTorus.Positions.Select(p => (p - centre).Normalized)] };
+        var trueOracle = TestScene(frame0, 0, [D1Light]);
+        var naive = new GouraudOracle(frame0, new LightModel(), positionNormals);
+        var (tx, ty, trueHit) = FindPixel(trueOracle, Probe.Object("torus", 0, 2.5 - 0.62, -2));
+        var naiveColour = naive.Predict(tx, ty)!.Colour.ToBytes();
+        var torus = Render("directional-one-light", 0)[tx, ty];
+        TestContext.Out.WriteLine($"torus inside at ({tx},{ty}) world {trueHit.Point}: true normals {trueHit.Colour.ToBytes()}, position normals {naiveColour}, rendered {torus}");
+        Assert.That(torus.B, Is.EqualTo(trueHit.Colour.ToBytes().B).Within(Tolerance));
+        Assert.That(Math.Abs(torus.B - naiveColour.B), Is.GreaterThan(40));
+    }
+
     [Test]
     public void DirectionalLightFromBelow() =>
         CheckProbes("directional-light-direction", 0, TestScene(OracleCamera.Orbit(0), 0, [D1Light with { Position = (new V3(0, -0.5, 0.5), 0) }]),
@@ -105,6 +138,18 @@ public class LightingModelTests
         var oracle = TestScene(camera, 4, [YellowPoint(camera, new V3(0.5, 1, 0.5))]);
         CheckProbes("point-light", frame, oracle,
             Probe.Floor(0.6, -0.4), Probe.Floor(0.9, -0.9), Probe.Floor(-1.7, -1.2), Probe.Floor(-3, 2.5), Probe.Floor(-4, -4));
+    }
+
+    /// <summary>Three quarters of an orbit on, the camera looks from +X at the cube's +X face, which the light
+    /// half a unit in front of it lights dimly (N·L from about 0.3 to 0.7).</summary>
+    [Test]
+    public void PointLightOnTheCubesFace()
+    {
+        const int frame = 540;
+        var camera = OracleCamera.Orbit(frame);
+        var oracle = TestScene(camera, 4, [YellowPoint(camera, new V3(0.5, 1, 0.5))]);
+        CheckProbes("point-light", frame, oracle,
+            Probe.Object("cube", 0, 1.0, 0.5), Probe.Object("cube", 0, 0.2, 1.2), Probe.Object("cube", 0, 1.3, 1.3), Probe.Floor(1.2, 0.8));
     }
 
     [TestCase("point-attenuation-neutral", 0.25, 0.25, 0.0)]
@@ -157,6 +202,25 @@ public class LightingModelTests
         CheckProbes("spot-light-direction", frame, oracle,
             Probe.Floor(onFloor.X, onFloor.Z), Probe.Floor(onFloor.X + 0.5, onFloor.Z + 0.3), Probe.Object("cube", -0.5, 0.3, 1.5),
             Probe.Object("cube", -1.5, 1.0, 1.5), Probe.Floor(-5, -3), Probe.Floor(2, 4));
+    }
+
+    /// <summary>The fix: the direction set after the view is a world direction, so the blob's middle is
+    /// under the light at (0, 0, 3) whatever the camera angle.</summary>
+    [TestCase(180)]
+    [TestCase(360)]
+    public void SpotLightWorldDirection(int frame)
+    {
+        var camera = OracleCamera.Orbit(frame);
+        var spot = new OracleLight
+        {
+            Position = (camera.ToEye(new V3(0, 3, 3)), 1), Ambient = Black, Diffuse = Yellow, Specular = White,
+            SpotCutoff = 15, SpotExponent = 5, SpotDirection = camera.DirectionToEye(new V3(0, -1, 0)),
+        };
+        var oracle = TestScene(camera, 8, [spot]);
+        CheckProbes("spot-light-world-direction", frame, oracle,
+            Probe.Floor(0.1, 3.1), Probe.Floor(0.5, 3.0), Probe.Floor(0, 2.4), Probe.Floor(1.2, 3), Probe.Floor(-5, -3));
+        var (x, y, _) = FindPixel(oracle, Probe.Floor(0.1, 3.1));
+        Assert.That(Render("spot-light-world-direction", frame)[x, y].R, Is.GreaterThan(150), "the middle of the blob is under the light");
     }
 
     static V3 WorldDirection(OracleCamera camera, V3 eyeDirection)
@@ -291,7 +355,7 @@ public class LightingModelTests
         lock (renders)
         {
             if (!renders.TryGetValue((id, frame), out var image))
-                renders[(id, frame)] = image = OffscreenHost.RenderFrame(SceneCatalog.Find(id).Create, frame, W, H);
+                renders[(id, frame)] = image = TestRender.Frame(id, frame, W, H);
             return image;
         }
     }
