@@ -6,12 +6,19 @@ namespace GameFramework.Hosting;
 /// <summary>Reads the current frame back from GL, top row first.</summary>
 public static class FrameCapture
 {
-    public static RgbaImage Read(int width, int height)
+    /// <summary>
+    /// The frame as a screen shows it: opaque, since a window ignores the alpha left in the frame buffer
+    /// (a PNG that kept it would show the book's black surroundings as see-through). Tests of destination
+    /// alpha ask for it with <paramref name="keepAlpha"/>.
+    /// </summary>
+    public static RgbaImage Read(int width, int height, bool keepAlpha = false)
     {
         GL.Finish();
         GL.PixelStore(PixelStoreParameter.PackAlignment, 1);
         var bottomUp = new byte[width * height * 4];
         GL.ReadPixels(0, 0, width, height, PixelFormat.Rgba, PixelType.UnsignedByte, bottomUp);
+        if (!keepAlpha)
+            for (int i = 3; i < bottomUp.Length; i += 4) bottomUp[i] = 255;
         return RgbaImage.FromBottomUp(width, height, bottomUp);
     }
 }

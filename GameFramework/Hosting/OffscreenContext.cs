@@ -53,7 +53,7 @@ public sealed unsafe class OffscreenContext : IDisposable
         Height = height;
     }
 
-    public RgbaImage ReadPixels() => FrameCapture.Read(Width, Height);
+    public RgbaImage ReadPixels(bool keepAlpha = false) => FrameCapture.Read(Width, Height, keepAlpha);
 
     /// <summary>Sizes above this are refused: OSMesa's maximum viewport.</summary>
     public const int MaxSize = 16384;

@@ -12,7 +12,7 @@ namespace GameFramework.Hosting;
 public static class OffscreenHost
 {
     public static IReadOnlyList<(int Frame, RgbaImage Image)> Render(
-        Func<Game> create, IEnumerable<int> frames, int width, int height, InputScript? script = null, bool everyFrame = false)
+        Func<Game> create, IEnumerable<int> frames, int width, int height, InputScript? script = null, bool everyFrame = false, bool keepAlpha = false)
     {
         var wanted = frames.Distinct().Order().ToArray();
         if (wanted.Length == 0) throw new ArgumentException("no frames to render", nameof(frames));
@@ -35,7 +35,7 @@ public static class OffscreenHost
                 GLCheck.ThrowIfError($"rendering frame {frame}");
                 if (isWanted)
                 {
-                    result.Add((frame, context.ReadPixels()));
+                    result.Add((frame, context.ReadPixels(keepAlpha)));
                     next++;
                 }
             }
@@ -48,6 +48,6 @@ public static class OffscreenHost
         return result;
     }
 
-    public static RgbaImage RenderFrame(Func<Game> create, int frame, int width, int height, InputScript? script = null) =>
-        Render(create, [frame], width, height, script)[0].Image;
+    public static RgbaImage RenderFrame(Func<Game> create, int frame, int width, int height, InputScript? script = null, bool keepAlpha = false) =>
+        Render(create, [frame], width, height, script, keepAlpha: keepAlpha)[0].Image;
 }

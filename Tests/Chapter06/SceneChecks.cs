@@ -115,7 +115,7 @@ public class SceneChecks
     [Test]
     public void UsingColorsAlphaWithoutBlendingAndSecondaryColour()
     {
-        var image = TestRender.Frame("using-colors", 0);
+        var image = TestRender.Frame("using-colors", 0, keepAlpha: true);
         var (ox, oy) = TestRender.NdcToPixel(-0.6f, 0f);
         Pixels.AssertColor(image, ox, oy, (255, 128, 0), 1, "Color3 orange over the bar");
         var (ax, ay) = TestRender.NdcToPixel(0f, 0f);

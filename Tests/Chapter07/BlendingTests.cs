@@ -55,7 +55,7 @@ public sealed class BlendingTests
     public void FrameBufferAlphaDoesNotStayOne()
     {
         // Erratum: dst alpha becomes As·As + Ad·(1 − As) = 0.25 + 0.5 = 0.75 after one 50% layer over alpha 1.
-        var image = TestRender.Frame("blend-basics", 0);
+        var image = TestRender.Frame("blend-basics", 0, keepAlpha: true);
         var (ox, oy) = Ndc(-0.375f, 0.025f);
         Assert.That((int)image[ox, oy].A, Is.EqualTo(191).Within(1));
         var (rx, ry) = Ndc(-0.8f, 0.5f);

@@ -10,10 +10,11 @@ public static class TestRender
 {
     public const int Width = 400, Height = 300;
 
-    public static RgbaImage Frame(string sceneId, int frame, int width = Width, int height = Height)
+    /// <param name="keepAlpha">Keep the frame buffer's alpha (tests of destination alpha); otherwise opaque, as on screen.</param>
+    public static RgbaImage Frame(string sceneId, int frame, int width = Width, int height = Height, bool keepAlpha = false)
     {
         var scene = SceneCatalog.Find(sceneId);
-        return OffscreenHost.RenderFrame(scene.Create, frame, width, height, scene.Script);
+        return OffscreenHost.RenderFrame(scene.Create, frame, width, height, scene.Script, keepAlpha);
     }
 
     public static RgbaImage Frame(Func<Game> create, int frame, int width = Width, int height = Height, InputScript? script = null) =>
