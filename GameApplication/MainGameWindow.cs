@@ -58,7 +58,8 @@ public sealed class MainGameWindow : GameWindow
     bool showingKeys;
 
     /// <summary>"1.4.9 Quadrilaterals and Polygons — Sample (2/15)", as the window title.</summary>
-    string SceneTitle => $"{Scene.Section} {Scene.SectionTitle} — {Scene.Title} ({sceneIndex + 1}/{SceneCatalog.All.Count})   [F1: keys]";
+    string SceneTitle => $"{Scene.Section} {Scene.SectionTitle} — {Scene.Title}" +
+        (outsideScene == null ? $" ({sceneIndex + 1}/{SceneCatalog.All.Count})" : "") + "   [F1: keys]";
 
     /// <summary>F1 shows the keys in the title (and on the console) until pressed again.</summary>
     void ToggleKeyHelp()
