@@ -22,7 +22,8 @@ public static class CheckReport
                 <style>
                 body{font-family:system-ui,sans-serif;margin:1.5em;color:#222;max-width:1320px}
                 table.summary{border-collapse:collapse;margin-bottom:2em}
-                table.summary td,table.summary th{border:1px solid #ccc;padding:.3em .6em;text-align:left}
+                table.summary td,table.summary th{border:1px solid #ccc;padding:.3em .6em;text-align:left;white-space:nowrap}
+                table.summary td.reason{white-space:normal}
                 .PASS{color:#0a0;font-weight:bold}.FAIL{color:#c00;font-weight:bold}
                 section{border-top:2px solid #ddd;padding-top:.5em;margin-top:1.5em}
                 .prompt{background:#f4f4f4;padding:.5em .8em;border-left:4px solid #5f9ea0}
