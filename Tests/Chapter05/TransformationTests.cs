@@ -123,24 +123,6 @@ public class TransformationTests
         }
     }
 
-    [TestCase(0)]
-    [TestCase(1)]
-    [TestCase(3)]
-    public void SphereHasTwentyTimesFourToTheNTrianglesFacingOutwards(int ndiv)
-    {
-        float[] v = GLGeometry.Triangles(ndiv);
-        Assert.That(v.Length / 9, Is.EqualTo(20 * (int)Math.Pow(4, ndiv)));
-        for (int t = 0; t < v.Length; t += 9)
-        {
-            var a = new Vector3(v[t], v[t + 1], v[t + 2]);
-            var b = new Vector3(v[t + 3], v[t + 4], v[t + 5]);
-            var c = new Vector3(v[t + 6], v[t + 7], v[t + 8]);
-            Assert.That(a.Length, Is.EqualTo(1f).Within(1e-5f));
-            var normal = Vector3.Cross(b - a, c - a);
-            Assert.That(Vector3.Dot(normal, a + b + c), Is.GreaterThan(0), $"triangle {t / 9} is counter-clockwise from outside");
-        }
-    }
-
     [Test]
     public void StorageExerciseOrderIsTheTransposeOfOurs()
     {

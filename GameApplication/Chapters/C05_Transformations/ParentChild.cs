@@ -1,3 +1,4 @@
+using GameFramework;
 using OpenTK.Graphics.OpenGL;
 
 namespace GameApplication.Chapters.C05_Transformations;
@@ -74,7 +75,7 @@ public sealed class ParentChild : MatrixScene
         GL.PushMatrix();
         GL.Scale(size, size, size);
         GL.Color3(r, g, b);
-        GLGeometry.DrawSphere(ndiv);
+        Primitives.DrawSphere(ndiv);
         GL.PopMatrix();
     }
 }

@@ -1,3 +1,4 @@
+using GameFramework;
 using OpenTK.Graphics.OpenGL;
 using static GameApplication.Chapters.C05_Transformations.SolarSystemLayout;
 
@@ -44,7 +45,7 @@ public sealed class SolarSystem : MatrixScene
         GL.PushMatrix();
         GL.Scale(SunSize, SunSize, SunSize);
         GL.Color3(1.0f, 1.0f, 0.0f);
-        GLGeometry.DrawSphere(SunDivisions);
+        Primitives.DrawSphere(SunDivisions);
         GL.PopMatrix();
 
         foreach (var (planet, moon) in Planets)
@@ -70,7 +71,7 @@ public sealed class SolarSystem : MatrixScene
         GL.PushMatrix();
         GL.Scale(body.Size, body.Size, body.Size);
         GL.Color3(body.R, body.G, body.B);
-        GLGeometry.DrawSphere(PlanetDivisions);
+        Primitives.DrawSphere(PlanetDivisions);
         GL.PopMatrix();
     }
 }

@@ -1,3 +1,4 @@
+using GameFramework;
 using Math_Implementation;
 using OpenTK.Graphics.OpenGL;
 using static GameApplication.Chapters.C05_Transformations.SolarSystemLayout;
@@ -45,7 +46,7 @@ public sealed class SolarSystemCustom : MatrixScene
         stack.Mul(Matrix4.Scale(new Vector3(SunSize, SunSize, SunSize)));
         GL.LoadMatrix(stack.OpenGL);
         GL.Color3(1.0f, 1.0f, 0.0f);
-        GLGeometry.DrawSphere(SunDivisions);
+        Primitives.DrawSphere(SunDivisions);
         stack.Pop();
 
         foreach (var (planet, moon) in Planets)
@@ -74,7 +75,7 @@ public sealed class SolarSystemCustom : MatrixScene
         stack.Mul(Matrix4.Scale(new Vector3(body.Size, body.Size, body.Size)));
         GL.LoadMatrix(stack.OpenGL);
         GL.Color3(body.R, body.G, body.B);
-        GLGeometry.DrawSphere(PlanetDivisions);
+        Primitives.DrawSphere(PlanetDivisions);
         stack.Pop();
     }
 }
