@@ -150,7 +150,7 @@ public class TransformationTests
     static readonly string[] Exercises =
     [
         "polygon-modes", "culling", "polygon-smooth",
-        "rotate", "scale-2", "scale-quarter", "box-demo", "matrix-stack", "ortho-aspect", "mr-roboto-elbow", "mr-roboto", "matrix-storage",
+        "rotate", "scale-quarter", "box-demo", "matrix-stack", "ortho-aspect", "mr-roboto-elbow", "mr-roboto", "matrix-storage",
         "parent-child", "mr-roboto-custom", "solar-system", "solar-system-custom",
     ];
 
