@@ -6,23 +6,28 @@ namespace Tests.Framework;
 /// <summary>The real window (GLX under X) must show the same frame as the offscreen host.</summary>
 public class WindowTests
 {
-    [Test]
-    public void WindowFrameEqualsOffscreenFrame()
+    // The Sample, an animated scene, a lit one, a textured one with its UI, and particles.
+    [TestCase("primitives-sample", 3)]
+    [TestCase("mr-roboto", 42)]
+    [TestCase("lighting-scene", 30)]
+    [TestCase("textured-planes-ui", 5)]
+    [TestCase("snow", 60)]
+    public void WindowFrameEqualsOffscreenFrame(string sceneId, int frames)
     {
         if (string.IsNullOrEmpty(Environment.GetEnvironmentVariable("DISPLAY")))
             Assert.Ignore("no X display (DISPLAY is not set): the window test runs under Xvfb, as .ci/run does");
-        string shot = Path.Combine(TestContext.CurrentContext.WorkDirectory, "window-primitives-sample.png");
-        var result = Cli.Run("window", "primitives-sample", "--frames", "3", "--screenshot", shot);
+        string shot = Path.Combine(TestContext.CurrentContext.WorkDirectory, $"window-{sceneId}.png");
+        var result = Cli.Run("window", sceneId, "--frames", frames.ToString(), "--screenshot", shot);
         Assert.That(result.ExitCode, Is.Zero, result.Stderr);
         var window = Png.Read(shot);
         Assert.That((window.Width, window.Height), Is.EqualTo((800, 600)), "the book's 800x600 client area");
-        var offscreen = TestRender.Frame("primitives-sample", 3, 800, 600);
-        GoldenComparer.AssertMatches("window-vs-offscreen", 3, window, WriteTemp(offscreen));
+        var offscreen = TestRender.Frame(sceneId, frames, 800, 600);
+        GoldenComparer.AssertMatches($"window-vs-offscreen-{sceneId}", frames, window, WriteTemp(sceneId, frames, offscreen));
     }
 
-    static string WriteTemp(RgbaImage image)
+    static string WriteTemp(string sceneId, int frame, RgbaImage image)
     {
-        string path = Path.Combine(TestContext.CurrentContext.WorkDirectory, "offscreen-primitives-sample-3.png");
+        string path = Path.Combine(TestContext.CurrentContext.WorkDirectory, $"offscreen-{sceneId}-{frame}.png");
         Png.Write(path, image);
         return path;
     }
