@@ -11,7 +11,7 @@ public class WindowTests
     [TestCase("mr-roboto", 42)]
     [TestCase("lighting-scene", 30)]
     [TestCase("textured-planes-ui", 5)]
-    [TestCase("snow", 60)]
+    [TestCase("snow", 200)]
     public void WindowFrameEqualsOffscreenFrame(string sceneId, int frames)
     {
         if (string.IsNullOrEmpty(Environment.GetEnvironmentVariable("DISPLAY")))
