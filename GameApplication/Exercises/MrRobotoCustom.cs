@@ -1,8 +1,6 @@
-using GameApplication.Chapters.C05_Transformations;
-using GameFramework;
 using GameFramework.Exercises;
-using Math_Implementation;
 using OpenTK.Graphics.OpenGL;
+using Math_Implementation;
 
 namespace GameApplication.Exercises;
 
@@ -14,35 +12,15 @@ namespace GameApplication.Exercises;
 /// <c>dotnet run --project GameApplication -- check mr-roboto-custom</c> (see docs/exercises.md).
 /// </summary>
 [Exercise("mr-roboto-custom")]
-public class MrRobotoCustomExercise : MatrixScene
+public class MrRobotoCustomExercise : CustomGridScaffold
 {
-    Grid grid = null!;
-
-    public override void Initialize()
-    {
-        grid = new Grid();
-        GL.Enable(EnableCap.DepthTest);
-    }
-
-    public override void Resize(int width, int height)
-    {
-        base.Resize(width, height);
-        GL.MatrixMode(MatrixMode.Projection);
-        GL.LoadMatrix(Matrix4.Perspective(60.0f, (float)width / (float)height, 0.01f, 1000.0f).OpenGL);
-        GL.MatrixMode(MatrixMode.Modelview);
-    }
-
     public override void Update(float dTime)
     {
         // Animate with dTime only (never a clock), so the checker sees the same frames as the reference.
     }
 
-    public override void Render()
+    protected override void RenderScene(MatrixStack stack)
     {
-        var stack = new MatrixStack();
-        stack.Load(Matrix4.LookAt(new Vector3(10.0f, 5.0f, 15.0f), new Vector3(0.0f, 0.0f, 0.0f), new Vector3(0.0f, 1.0f, 0.0f)));
-        GL.LoadMatrix(stack.OpenGL);
-        grid.Render();
-        // Your scene here: stack.Push(), stack.Mul(...), GL.LoadMatrix(stack.OpenGL), draw, stack.Pop().
+        // Your scene here.
     }
 }

@@ -1,5 +1,3 @@
-using GameApplication.Chapters.C05_Transformations;
-using GameFramework;
 using GameFramework.Exercises;
 using OpenTK.Graphics.OpenGL;
 
@@ -14,30 +12,15 @@ namespace GameApplication.Exercises;
 /// <c>dotnet run --project GameApplication -- check mr-roboto-elbow</c> (see docs/exercises.md).
 /// </summary>
 [Exercise("mr-roboto-elbow")]
-public class MrRobotoElbowExercise : MatrixScene
+public class MrRobotoElbowExercise : GridScaffold
 {
-    Grid grid = null!;
-
-    public override void Initialize()
-    {
-        grid = new Grid();
-        GL.Enable(EnableCap.DepthTest);
-    }
-
     public override void Update(float dTime)
     {
         // Animate with dTime only (never a clock), so the checker sees the same frames as the reference.
     }
 
-    public override void Render()
+    protected override void RenderScene()
     {
-        GL.MatrixMode(MatrixMode.Projection);
-        GL.LoadIdentity();
-        Perspective(60.0f, (float)Width / (float)Height, 0.01f, 1000.0f);
-        GL.MatrixMode(MatrixMode.Modelview);
-        GL.LoadIdentity();
-        LookAt(10.0f, 5.0f, 15.0f, 0.0f, 0.0f, 0.0f, 0.0f, 1.0f, 0.0f);
-        grid.Render();
         // Your scene here.
     }
 }
