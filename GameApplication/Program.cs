@@ -12,7 +12,7 @@ namespace GameApplication;
 /// </summary>
 public static class Program
 {
-    public const string DefaultSize = "400x300";
+    public const string DefaultSize = "800x600";
 
     [STAThread]
     public static int Main(string[] args)

@@ -11,9 +11,28 @@ namespace GameFramework;
 /// <param name="Keys">Keys the scene reacts to, for the help text; empty when none.</param>
 /// <param name="IsExercise">Whether this is an exercise's reference solution.</param>
 /// <param name="Script">Scripted input the offscreen host feeds, for scenes that teach input.</param>
+/// <param name="MustDiffer">Lessons that are a difference (off vs on, broken vs fixed, sorted vs unsorted):
+/// each names one of this scene's golden frames and the frame of a scene (this one or another) its picture must
+/// differ from. A test fails when the two pictures are equal or differ in only a few pixels.</param>
+/// <param name="SameAs">An intended byte-identical twin: the golden frames of this scene equal those of another
+/// scene on purpose (a GL/custom twin, a demo whose lesson is that nothing changes), and why. A test lists every
+/// byte-identical pair of goldens of two scenes that no entry explains.</param>
 public sealed record SceneInfo(
     string Id, string Section, string SectionTitle, string Title, Func<Game> Create, int[] GoldenFrames,
-    string Teaches, string Keys = "", bool IsExercise = false, InputScript? Script = null)
+    string Teaches, string Keys = "", bool IsExercise = false, InputScript? Script = null,
+    LessonDifference[]? MustDiffer = null, Twin? SameAs = null)
 {
     public string Chapter => string.Join('.', Section.Split('.').Take(2));
 }
+
+/// <summary>One frame of a scene that must look different from a frame of another (or the same) scene.</summary>
+/// <param name="Frame">This scene's golden frame.</param>
+/// <param name="OtherId">The scene it is held against (may be this scene's own id).</param>
+/// <param name="OtherFrame">That scene's frame.</param>
+/// <param name="Why">What the difference shows, for the failure message.</param>
+public sealed record LessonDifference(int Frame, string OtherId, int OtherFrame, string Why);
+
+/// <summary>An intended byte-identical twin of a scene's goldens.</summary>
+/// <param name="OtherId">The scene whose goldens are equal on purpose.</param>
+/// <param name="Why">Why they are equal (what the pair teaches).</param>
+public sealed record Twin(string OtherId, string Why);

@@ -8,7 +8,7 @@ using GameFramework.Imaging;
 namespace GameApplication.Cli;
 
 /// <summary>
-/// <c>gallery [--out DIR] [--docs DIR]</c>: renders every scene of the catalogue at its golden frames (400x300)
+/// <c>gallery [--out DIR] [--docs DIR]</c>: renders every scene of the catalogue at its golden frames (800x600)
 /// and writes a static contact sheet, DIR/index.html, grouped by book chapter and section.
 /// </summary>
 public static class GalleryCommand
@@ -99,7 +99,7 @@ public static class GalleryCommand
             .keys{color:#444}.failed{color:#c00}
             </style>
             """);
-        html.Append($"<h1>OpenGL1X: every scene of the companion</h1><p>{cards.Count} scenes in book order, each at its golden frames (400x300). ")
+        html.Append($"<h1>OpenGL1X: every scene of the companion</h1><p>{cards.Count} scenes in book order, each at its golden frames (800x600). ")
             .Append("Open one in the window with <code>dotnet run --project GameApplication -- window &lt;id&gt;</code>.</p><nav>");
         foreach (var chapter in chapters) html.Append($"<a href=\"#chapter-{Encode(chapter.Key)}\">{Encode(chapter.Key)} {Encode(ChapterTitle(chapter.Key))}</a>");
         html.Append("</nav>");

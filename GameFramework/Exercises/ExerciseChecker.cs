@@ -43,7 +43,7 @@ public sealed record ExerciseResult(SceneInfo Exercise, string StudentName, bool
 /// </summary>
 public static class ExerciseChecker
 {
-    public const int Width = 400, Height = 300;
+    public const int Width = 800, Height = 600;
     public static readonly TimeSpan DefaultTimeout = TimeSpan.FromSeconds(60);
 
     public static ExerciseResult Check(SceneInfo exercise, ExerciseImplementation student, TimeSpan timeout,

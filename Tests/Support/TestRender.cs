@@ -5,10 +5,16 @@ using GameFramework.Imaging;
 
 namespace Tests.Support;
 
-/// <summary>Offscreen renders for tests, at the goldens' size unless told otherwise.</summary>
+/// <summary>Offscreen renders for probe tests.</summary>
+/// <remarks>Goldens are 800x600, the book's window. Probe tests render at half that in each direction unless told
+/// otherwise: the positions they probe come from the same maths at any size, and a quarter of the pixels keeps the
+/// suite fast.</remarks>
 public static class TestRender
 {
     public const int Width = 400, Height = 300;
+
+    /// <summary>The goldens' size: the book's window, and `render`'s default.</summary>
+    public const int GoldenWidth = 800, GoldenHeight = 600;
 
     /// <param name="keepAlpha">Keep the frame buffer's alpha (tests of destination alpha); otherwise opaque, as on screen.</param>
     public static RgbaImage Frame(string sceneId, int frame, int width = Width, int height = Height, bool keepAlpha = false)

@@ -54,9 +54,9 @@ public class ExerciseCheckerTests
         var diff = frame.Diff!.DiffImage!;
         // The reference's bright spot is under the light at x = -0.5 (a quarter across); the wrong one's at
         // x = +0.5. Both places differ; the centre, equally far from both lights, matches.
-        var (left, y) = TestRender.NdcToPixel(LightX, 0);
-        var (right, _) = TestRender.NdcToPixel(-LightX, 0);
-        var (centre, _) = TestRender.NdcToPixel(0, 0);
+        var (left, y) = TestRender.NdcToPixel(LightX, 0, ExerciseChecker.Width, ExerciseChecker.Height);
+        var (right, _) = TestRender.NdcToPixel(-LightX, 0, ExerciseChecker.Width, ExerciseChecker.Height);
+        var (centre, _) = TestRender.NdcToPixel(0, 0, ExerciseChecker.Width, ExerciseChecker.Height);
         Pixels.AssertColor(diff, left, y, (255, 0, 255), 0, "diff under the reference's light");
         Pixels.AssertColor(diff, right, y, (255, 0, 255), 0, "diff under the wrong light");
         Assert.That(diff[centre, y], Is.Not.EqualTo(((byte)255, (byte)0, (byte)255, (byte)255)), "the centre is lit the same by both");
@@ -158,7 +158,7 @@ public class ExerciseCheckerTests
             $"{Id},9.9.1,Throwing,FAIL,,,threw InvalidOperationException: student bug in Update (in Throwing.Update)",
         }));
         var diff = Png.Read(Path.Combine(folder, Id, "frame-0.diff.png"));
-        var (x, y) = TestRender.NdcToPixel(LightX, 0);
+        var (x, y) = TestRender.NdcToPixel(LightX, 0, ExerciseChecker.Width, ExerciseChecker.Height);
         Pixels.AssertColor(diff, x, y, (255, 0, 255), 0, "the last written diff is the wrong light's");
     }
 }
