@@ -18,9 +18,6 @@ public static class Primitives
     /// texture coordinates 0..1 on every face (upright on the four side faces).</summary>
     public static void Cube() => Emit(CubeTriangles());
 
-    /// <summary>Same as <see cref="Cube"/>.</summary>
-    public static void DrawCube() => Cube();
-
     /// <summary>The book's <c>DrawSphere(int ndiv = 2)</c>: a subdivided icosahedron of radius 1,
     /// 20·4^ndiv triangles, smooth normals (the unit position), spherical texture coordinates (u around Y,
     /// v from the bottom pole up; triangles across the seam at -X carry u a little past 1, so use Repeat).</summary>
@@ -38,10 +35,6 @@ public static class Primitives
     public static void Torus(float ringRadius = 0.2f, float tubeRadius = 0.8f, int numc = 6, int numt = 12) =>
         Emit(TorusTriangles(ringRadius, tubeRadius, numc, numt));
 
-    /// <summary>Same as <see cref="Torus"/>.</summary>
-    public static void DrawTorus(float ringRadius = 0.2f, float tubeRadius = 0.8f, int numc = 6, int numt = 12) =>
-        Torus(ringRadius, tubeRadius, numc, numt);
-
     /// <summary>
     /// A flat square in the XZ plane at height <paramref name="y"/>, from -halfSize to +halfSize, facing +Y,
     /// split into 4^subdiv quads (two triangles each) so per-vertex lighting can show a light pool on it.
@@ -50,71 +43,6 @@ public static class Primitives
     /// <exception cref="UserError">halfSize is not positive, or subdiv is outside 0..<see cref="MaxPlaneSubdivision"/>.</exception>
     public static void DrawPlane(float halfSize = 1.0f, float y = 0.0f, int subdiv = 0) =>
         Emit(PlaneTriangles(halfSize, y, subdiv));
-
-    /// <summary>
-    /// The solid part of the book's <c>Grid</c> (1.6.5 "Grid changes" and the Point Light section's
-    /// <c>SubdivideQuad</c>): <c>GL.Color3(0.4, 0.4, 0.4)</c>, then the 20×20 floor at y = -0.01 (just under
-    /// the grid lines) with normal +Y, split into 4^subdiv quads.
-    /// </summary>
-    public static void DrawSolidGrid(int subdiv = 0)
-    {
-        GL.Color3(0.4f, 0.4f, 0.4f);
-        DrawPlane(10.0f, -0.01f, subdiv);
-    }
-
-    /// <summary>
-    /// The line part of the book's <c>Grid</c> (1.5.3): grey lines on the XZ plane at -10, -9.5 … 9.5 in X
-    /// and in Z, each from -10 to 10. As in the book the loops stop before 40, so there is no line at +10.
-    /// No normal is set: in a lit scene the lines take the current normal (the floor's +Y after
-    /// <see cref="DrawSolidGrid"/>), as the book's do.
-    /// </summary>
-    public static void DrawGridLines()
-    {
-        GL.Color3(0.5f, 0.5f, 0.5f);
-        GL.Begin(PrimitiveType.Lines);
-        for (int x = 0; x < 40; ++x)
-        {
-            float xPos = x * 0.5f - 10.0f;
-            GL.Vertex3(xPos, 0.0f, -10.0f);
-            GL.Vertex3(xPos, 0.0f, 10.0f);
-        }
-        for (int z = 0; z < 40; ++z)
-        {
-            float zPos = z * 0.5f - 10.0f;
-            GL.Vertex3(-10.0f, 0.0f, zPos);
-            GL.Vertex3(10.0f, 0.0f, zPos);
-        }
-        GL.End();
-    }
-
-    /// <summary>The world basis vectors, each 1 long from the origin: X red, Y green, Z blue. Leaves the
-    /// current colour blue, like the book's grid.</summary>
-    public static void DrawAxes()
-    {
-        GL.Begin(PrimitiveType.Lines);
-        GL.Color3(1.0f, 0.0f, 0.0f);
-        GL.Vertex3(0.0f, 0.0f, 0.0f);
-        GL.Vertex3(1.0f, 0.0f, 0.0f);
-        GL.Color3(0.0f, 1.0f, 0.0f);
-        GL.Vertex3(0.0f, 0.0f, 0.0f);
-        GL.Vertex3(0.0f, 1.0f, 0.0f);
-        GL.Color3(0.0f, 0.0f, 1.0f);
-        GL.Vertex3(0.0f, 0.0f, 0.0f);
-        GL.Vertex3(0.0f, 0.0f, 1.0f);
-        GL.End();
-    }
-
-    /// <summary>
-    /// The book's whole <c>Grid.Render(int subdiv)</c> in one call: the solid floor when
-    /// <paramref name="solid"/> (<see cref="DrawSolidGrid"/>), then <see cref="DrawGridLines"/> and
-    /// <see cref="DrawAxes"/>.
-    /// </summary>
-    public static void DrawGrid(bool solid = false, int subdiv = 0)
-    {
-        if (solid) DrawSolidGrid(subdiv);
-        DrawGridLines();
-        DrawAxes();
-    }
 
     public const int MaxSphereSubdivision = 7;
     public const int MaxPlaneSubdivision = 9;

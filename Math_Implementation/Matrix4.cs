@@ -334,9 +334,6 @@ public sealed class Matrix4
         return Frustum(-xMax, xMax, -yMax, yMax, near, far);
     }
 
-    /// <summary>The name the book's matrix-stack example uses for <see cref="Perspective"/>.</summary>
-    public static Matrix4 Projection(float fov, float aspect, float near, float far) => Perspective(fov, aspect, near, far);
-
     /// <summary>
     /// The view matrix of a camera at <paramref name="position"/> looking at <paramref name="target"/>
     /// (gluLookAt): rows right, up, −forward, then the translation by −position. Sends the eye to the origin

@@ -94,8 +94,6 @@ public class ReferenceMatrixTests
     {
         MathAssert.Rows(new float[,] { { 1.29904f, 0, 0, 0 }, { 0, 1.73205f, 0, 0 }, { 0, 0, -1.00200f, -0.20020f }, { 0, 0, -1, 0 } },
             Matrix4.Perspective(60, 4f / 3f, 0.1f, 100f), Tol, "Perspective(60, 4/3, 0.1, 100)");
-        Assert.That(Matrix4.Projection(60, 4f / 3f, 0.1f, 100f).Matrix, Is.EqualTo(Matrix4.Perspective(60, 4f / 3f, 0.1f, 100f).Matrix),
-            "Projection is the book's other name for Perspective");
     }
 
     [Test]

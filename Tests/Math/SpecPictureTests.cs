@@ -103,7 +103,7 @@ public class SpecPictureTests
     public void CustomStackExample()
     {
         // 1.5.10.2, exactly as the book uses the stack: Load(view); Push; Mul(T·R·S); draw; Push; Mul(T·R·S); draw; Pop; Pop.
-        Matrix4 projection = Matrix4.Projection(60.0f, W / H, 0.01f, 1000.0f);
+        Matrix4 projection = Matrix4.Perspective(60.0f, W / H, 0.01f, 1000.0f);
         var stack = new MatrixStack();
         stack.Load(Matrix4.LookAt(new Vector3(-5, 5, -2), new Vector3(0, 0, 0), new Vector3(0, 1, 0)));
         Matrix4 model = Matrix4.Translate(new Vector3(-2, 1, 3)) * Matrix4.AngleAxis(45, 1, 0, 0) * Matrix4.Scale(new Vector3(0.5f, 0.5f, 0.5f));

@@ -5,7 +5,8 @@ namespace GameApplication.Chapters.C05_Transformations;
 
 /// <summary>
 /// The helpers the book copies into every scene of 1.5: <c>LookAt</c> (gluLookAt with GL calls),
-/// <c>Perspective</c> (gluPerspective on top of GL.Frustum) and <c>DrawCube</c>. One copy here instead.
+/// <c>Perspective</c> (gluPerspective on top of GL.Frustum) and <c>DrawCube</c>. One copy here for the
+/// chapter's scenes; <see cref="MrRoboto"/>, which the book writes out whole, carries its own.
 /// </summary>
 public abstract class MatrixScene : Game
 {

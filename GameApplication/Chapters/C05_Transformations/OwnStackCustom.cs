@@ -7,7 +7,7 @@ namespace GameApplication.Chapters.C05_Transformations;
 /// 1.5.10.2 Make your own stack: the book's usage example with our <see cref="MatrixStack"/>. The view is
 /// loaded onto the stack; each cube pushes, multiplies its model matrix T·R·S, loads the top into GL and
 /// draws, then pops. The sub-cube is pushed while cube 2 is still on the stack, so it is relative to it.
-/// The projection is our Matrix4.Projection (the book's name for Perspective). Grid and colours added as in
+/// The projection is our Matrix4.Perspective (the book's example calls it Projection). Grid and colours added as in
 /// <see cref="OwnStack"/>, whose picture this equals.
 /// </summary>
 public sealed class OwnStackCustom : MatrixScene
@@ -25,7 +25,7 @@ public sealed class OwnStackCustom : MatrixScene
     void Render(float width, float height)
     {
         GL.MatrixMode(MatrixMode.Projection);
-        Matrix4 projection = Matrix4.Projection(60.0f, width / height, 0.01f, 1000.0f);
+        Matrix4 projection = Matrix4.Perspective(60.0f, width / height, 0.01f, 1000.0f);
         GL.LoadMatrix(projection.OpenGL);
 
         GL.MatrixMode(MatrixMode.Modelview);

@@ -1,6 +1,7 @@
 using Math_Implementation;
 using GameFramework;
 using OpenTK.Graphics.OpenGL;
+using Grid = GameApplication.Chapters.C05_Transformations.Grid;
 
 namespace GameApplication.Chapters.C06_ColorsAndLights;
 

@@ -1,6 +1,7 @@
 using GameFramework;
 using Math_Implementation;
 using OpenTK.Graphics.OpenGL;
+using Grid = GameApplication.Chapters.C05_Transformations.Grid;
 
 namespace GameApplication.Chapters.C07_BlendingAndFog;
 
@@ -68,7 +69,7 @@ public sealed class BlendPractice(BlendPracticeVersion version) : Game
         GL.LoadMatrix(Matrix4.Transpose(lookAt).Matrix);
 
         GL.Disable(EnableCap.Lighting);
-        Primitives.DrawGrid(solid: true); // the book's new Grid(true).Render(), unlit
+        new Grid(true).Render(); // unlit
         GL.Enable(EnableCap.Lighting);
 
         switch (version)

@@ -1,6 +1,7 @@
 using GameFramework;
 using Math_Implementation;
 using OpenTK.Graphics.OpenGL;
+using Grid = GameApplication.Chapters.C05_Transformations.Grid;
 
 namespace GameApplication.Chapters.C07_BlendingAndFog;
 
@@ -33,7 +34,7 @@ public sealed class IntersectingAlpha : Game
         Matrix4 lookAt = Matrix4.LookAt(new Vector3(4f, 3f, -5f), new Vector3(0f, 0.8f, 0f), new Vector3(0f, 1f, 0f));
         GL.LoadMatrix(Matrix4.Transpose(lookAt).Matrix);
         GL.Disable(EnableCap.DepthTest);
-        Primitives.DrawGrid(solid: true);
+        new Grid(true).Render();
         GL.Enable(EnableCap.DepthTest);
 
         // Blue in the plane z = 0, green in the plane x = 0: they cross along the Y axis.

@@ -1,6 +1,7 @@
 using GameFramework;
 using Math_Implementation;
 using OpenTK.Graphics.OpenGL;
+using Grid = GameApplication.Chapters.C05_Transformations.Grid;
 
 namespace GameApplication.Chapters.C08_TextureMapping;
 
@@ -84,7 +85,7 @@ public sealed class SortingObjects(bool sorted) : Game
     {
         GL.LoadMatrix(Matrix4.Transpose(scene.View).Matrix);
         GL.Disable(EnableCap.DepthTest);
-        Primitives.DrawGrid(solid: true);
+        new Grid(true).Render();
         GL.Enable(EnableCap.DepthTest);
         GL.Color3(1f, 1f, 1f);
         scene.Render();

@@ -2,6 +2,7 @@ using System.Drawing;
 using GameFramework;
 using Math_Implementation;
 using OpenTK.Graphics.OpenGL;
+using Grid = GameApplication.Chapters.C05_Transformations.Grid;
 
 namespace GameApplication.Chapters.C08_TextureMapping;
 
@@ -109,7 +110,7 @@ public sealed class TexturedPlanesWorld(TexturedPlanesStage stage)
         // The grid writes no depth: the houses reach 1 unit below the floor and are drawn over it.
         GL.Disable(EnableCap.Texture2D);
         GL.Disable(EnableCap.DepthTest);
-        Primitives.DrawGrid(solid: true);
+        new Grid(true).Render();
         GL.Enable(EnableCap.DepthTest);
         GL.Enable(EnableCap.Texture2D);
 

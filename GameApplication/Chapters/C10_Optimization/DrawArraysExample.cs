@@ -2,6 +2,7 @@ using System.Runtime.InteropServices;
 using GameFramework;
 using Math_Implementation;
 using OpenTK.Graphics.OpenGL;
+using Grid = GameApplication.Chapters.C05_Transformations.Grid;
 
 namespace GameApplication.Chapters.C10_Optimization;
 
@@ -54,7 +55,7 @@ public class DrawArraysExample : Game
         GL.LoadMatrix(Matrix4.Transpose(lookAt).Matrix);
 
         GL.Disable(EnableCap.DepthTest);
-        Primitives.DrawGrid(true);
+        new Grid(true).Render();
         GL.Enable(EnableCap.DepthTest);
 
         GL.EnableClientState(ArrayCap.VertexArray);

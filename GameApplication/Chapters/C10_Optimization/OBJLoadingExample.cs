@@ -1,6 +1,7 @@
 using GameFramework;
 using Math_Implementation;
 using OpenTK.Graphics.OpenGL;
+using Grid = GameApplication.Chapters.C05_Transformations.Grid;
 
 namespace GameApplication.Chapters.C10_Optimization;
 
@@ -62,7 +63,7 @@ public class OBJLoadingExample : Game
 
         GL.Disable(EnableCap.Lighting);
         GL.Disable(EnableCap.DepthTest);
-        Primitives.DrawGrid(true);
+        new Grid(true).Render();
         GL.Enable(EnableCap.DepthTest);
         GL.Enable(EnableCap.Lighting);
 

@@ -1,6 +1,7 @@
 using GameFramework;
 using Math_Implementation;
 using OpenTK.Graphics.OpenGL;
+using Grid = GameApplication.Chapters.C05_Transformations.Grid;
 
 namespace GameApplication.Chapters.C10_Optimization;
 
@@ -49,7 +50,7 @@ public class TexturedModelExample : Game
         GL.LoadMatrix(Matrix4.Transpose(lookAt).Matrix);
 
         GL.Disable(EnableCap.DepthTest);
-        Primitives.DrawGrid(true);
+        new Grid(true).Render();
         GL.Enable(EnableCap.DepthTest);
 
         GL.Enable(EnableCap.Texture2D);

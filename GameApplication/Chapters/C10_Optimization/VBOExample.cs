@@ -1,6 +1,7 @@
 using GameFramework;
 using Math_Implementation;
 using OpenTK.Graphics.OpenGL;
+using Grid = GameApplication.Chapters.C05_Transformations.Grid;
 
 namespace GameApplication.Chapters.C10_Optimization;
 
@@ -53,7 +54,7 @@ public class VBOExample : Game
         GL.LoadMatrix(Matrix4.Transpose(lookAt).Matrix);
 
         GL.Disable(EnableCap.DepthTest);
-        Primitives.DrawGrid(true);
+        new Grid(true).Render();
         GL.Enable(EnableCap.DepthTest);
 
         GL.EnableClientState(ArrayCap.VertexArray);
