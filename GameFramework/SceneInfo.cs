@@ -30,7 +30,13 @@ public sealed record SceneInfo(
 /// <param name="OtherId">The scene it is held against (may be this scene's own id).</param>
 /// <param name="OtherFrame">That scene's frame.</param>
 /// <param name="Why">What the difference shows, for the failure message.</param>
-public sealed record LessonDifference(int Frame, string OtherId, int OtherFrame, string Why);
+/// <param name="MinFraction">The least fraction of pixels that must differ: 0.5% unless the lesson lives in a few
+/// edges (smoothing); never below the golden tolerance of 0.1%, so two pictures that pass as one golden cannot
+/// pass as a difference.</param>
+public sealed record LessonDifference(int Frame, string OtherId, int OtherFrame, string Why, double MinFraction = LessonDifference.DefaultMinFraction)
+{
+    public const double DefaultMinFraction = 0.005;
+}
 
 /// <summary>An intended byte-identical twin of a scene's goldens.</summary>
 /// <param name="OtherId">The scene whose goldens are equal on purpose.</param>

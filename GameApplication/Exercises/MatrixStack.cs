@@ -20,7 +20,6 @@ public class MatrixStackExercise : MatrixScene
     public override void Initialize()
     {
         grid = new Grid();
-        GL.Enable(EnableCap.DepthTest);
     }
 
     public override void Render()

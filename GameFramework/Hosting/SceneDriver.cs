@@ -4,8 +4,9 @@ using OpenTK.Graphics.OpenGL;
 namespace GameFramework.Hosting;
 
 /// <summary>
-/// What both hosts do with a scene (book 1.3.2/1.3.4): Initialize, then Resize with the viewport set,
-/// Update with buffered input, Render after a CadetBlue clear, Shutdown. The window calls it in real
+/// What both hosts do with a scene (book 1.3.4, "static reference"): Initialize, then Resize with the viewport
+/// set, Update with buffered input, Render after the window's CadetBlue clear (the clear 1.3.2 teaches, which
+/// 1.3.4's window does before every game's Render), Shutdown. The window calls it in real
 /// time, the offscreen host with a fixed timestep.
 /// </summary>
 public sealed class SceneDriver(Game game)

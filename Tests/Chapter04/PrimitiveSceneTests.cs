@@ -52,6 +52,17 @@ public class PrimitiveSceneTests
         Assert.That(scene.Found, Is.EqualTo(new[] { ErrorCode.InvalidValue, ErrorCode.InvalidOperation }));
     }
 
+    [Test]
+    public void TwoPointsShowTwoWhitePixels()
+    {
+        var image = TestRender.Frame("points-two", 0);
+        var (cx, cy) = TestRender.NdcToPixel(0, 0);
+        var (tx, ty) = TestRender.NdcToPixel(0, 0.5f);
+        Assert.That(Pixels.AnyNear(image, cx, cy, 1, White), Is.True, "the point at the centre");
+        Assert.That(Pixels.AnyNear(image, tx, ty, 1, White), Is.True, "the point at (0, 0.5)");
+        Assert.That(CountNonBackground(image), Is.EqualTo(2), "two one-pixel points and nothing else");
+    }
+
     [TestCase("vertex-clipped")]
     [TestCase("triangle-degenerate")]
     public void NothingIsDrawn(string sceneId) =>

@@ -134,7 +134,7 @@ public class ProbeTests
     {
         var image = TestRender.Frame("viewport", 0);
         var projection = Matrix4.Perspective(60, (W / 2f) / H, 0.1f, 100);
-        foreach (var (side, eye) in new[] { (-0.5f, new Vector3(10, 10, 10)), (0.5f, new Vector3(-8, 4, 3)) })
+        foreach (var (side, eye) in new[] { (-0.5f, new Vector3(10, 10, 10)), (0.5f, new Vector3(-8, 6, 6)) })
         {
             var toWindow = Matrix4.Translate(new Vector3(side, 0, 0)) * Matrix4.Scale(new Vector3(0.5f, 1, 1));
             var pv = toWindow * projection * Matrix4.LookAt(eye, Origin, Up);

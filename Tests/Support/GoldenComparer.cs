@@ -12,8 +12,19 @@ public static class GoldenComparer
 {
     public const string BlessCommand = "dotnet run --project GameApplication -- render {0} --out Tests/Goldens";
 
-    /// <summary>Tests/Goldens in the source tree (goldens are also copied next to the test binary).</summary>
-    public static string GoldenRoot => Path.Combine(AppContext.BaseDirectory, "Goldens");
+    /// <summary>Tests/Goldens in the source tree, found above the test binary; the copy next to the binary only
+    /// when there is no source tree (a deleted or re-blessed golden must not live on in an incremental build).</summary>
+    public static string GoldenRoot { get; } = FindGoldenRoot();
+
+    static string FindGoldenRoot()
+    {
+        for (var dir = new DirectoryInfo(AppContext.BaseDirectory); dir != null; dir = dir.Parent)
+        {
+            string candidate = Path.Combine(dir.FullName, "Tests", "Goldens");
+            if (File.Exists(Path.Combine(dir.FullName, "OpenGL1X.sln")) && Directory.Exists(candidate)) return candidate;
+        }
+        return Path.Combine(AppContext.BaseDirectory, "Goldens");
+    }
 
     public static string FailureRoot =>
         Path.Combine(TestContext.CurrentContext.WorkDirectory, "golden-failures");

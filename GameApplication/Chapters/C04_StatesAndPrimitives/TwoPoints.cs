@@ -5,7 +5,9 @@ namespace GameApplication.Chapters.C04_StatesAndPrimitives;
 
 /// <summary>
 /// 1.4.5 Points, two points efficiently: one Begin/End block (one draw call) with both vertices instead
-/// of a block each. The second point, at y = 1, lies on the top edge of the screen and may not show.
+/// of a block each. The book's second point is at (0, 1, 0), exactly on the top edge, where it falls outside
+/// the last pixel row and does not show; here it is at (0, 0.5, 0), a quarter of the screen above the first
+/// (see errata).
 /// </summary>
 public sealed class TwoPoints : Game
 {
@@ -13,7 +15,7 @@ public sealed class TwoPoints : Game
     {
         GL.Begin(PrimitiveType.Points);
         GL.Vertex3(0.0f, 0.0f, 0.0f);
-        GL.Vertex3(0.0f, 1.0f, 0.0f);
+        GL.Vertex3(0.0f, 0.5f, 0.0f);
         GL.End();
     }
 }

@@ -17,7 +17,8 @@ public sealed class FunctionOrder : MatrixScene
     public override void Initialize()
     {
         grid = new Grid();
-        GL.Enable(EnableCap.DepthTest);
+        // No depth test, as in the book until Mr.Roboto (1.5.9): with no projection, NDC z is eye z unflipped,
+        // so under GL_LESS the farther surface would win. Later drawing simply covers earlier drawing.
     }
 
     public override void Render()

@@ -47,7 +47,7 @@ public sealed class OwnStackCustom : MatrixScene
         stack.Push(); // cube 2
         {
             GL.Color3(0.0f, 1.0f, 0.0f);
-            stack.Mul(CubeModel());
+            stack.Mul(CubeModel(new Vector3(2.0f, 1.0f, -3.0f)));
             GL.LoadMatrix(stack.OpenGL);
             DrawCube();
 
@@ -63,11 +63,13 @@ public sealed class OwnStackCustom : MatrixScene
         stack.Pop();
     }
 
-    static Matrix4 CubeModel()
+    static Matrix4 CubeModel() => CubeModel(new Vector3(-2.0f, 1.0f, 3.0f));
+
+    static Matrix4 CubeModel(Vector3 position)
     {
         Matrix4 scale = Matrix4.Scale(new Vector3(0.5f, 0.5f, 0.5f));
         Matrix4 rotation = Matrix4.AngleAxis(45.0f, 1.0f, 0.0f, 0.0f);
-        Matrix4 translation = Matrix4.Translate(new Vector3(-2.0f, 1.0f, 3.0f));
+        Matrix4 translation = Matrix4.Translate(position);
         return translation * rotation * scale;
     }
 }

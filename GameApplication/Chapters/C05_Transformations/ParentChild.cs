@@ -41,7 +41,7 @@ public sealed class ParentChild : MatrixScene
         Body(0.5f, 0.8f, 0.2f, 0.1f, 1);
         {
             GL.PushMatrix(); // phobos, relative to mars
-            GL.Rotate(90.0f, 0.0f, 1.0f, 0.0f);
+            GL.Rotate(-15.0f, 0.0f, 1.0f, 0.0f); // beside Mars as the camera sees it, not hidden behind
             GL.Translate(1.0f, 0.0f, 0.0f);
             Body(0.15f, 0.7f, 0.7f, 0.7f, 1);
             GL.PopMatrix();

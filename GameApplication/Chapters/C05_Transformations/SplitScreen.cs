@@ -26,7 +26,7 @@ public sealed class SplitScreen : MatrixScene
         RenderPlayer(aspect, 10.0f, 10.0f, 10.0f);
 
         GL.Viewport(half, 0, Width - half, Height);
-        RenderPlayer(aspect, -8.0f, 4.0f, 3.0f);
+        RenderPlayer(aspect, -8.0f, 6.0f, 6.0f); // far enough that the blue cube stays inside the half
 
         GL.Viewport(0, 0, Width, Height);
     }
