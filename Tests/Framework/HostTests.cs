@@ -119,34 +119,27 @@ public class HostTests
         });
     }
 
-    // Goldens already show that renders repeat across processes; these two run every scene in-process.
+    // Goldens already show that renders repeat across processes; this runs every scene twice in-process.
     const int ShortRun = 20;
 
     static IEnumerable<TestCaseData> Scenes() =>
         GameApplication.SceneCatalog.All.Select(s => new TestCaseData(s.Id).SetName($"{{m}}({s.Id})"));
 
-    [TestCaseSource(nameof(Scenes))]
-    public void SameFrameRendersByteIdenticallyTwice(string sceneId)
-    {
-        var scene = GameApplication.SceneCatalog.Find(sceneId);
-        int frame = Math.Min(scene.GoldenFrames.Max(), ShortRun);
-        var first = OffscreenHost.RenderFrame(scene.Create, frame, TestRender.Width, TestRender.Height, scene.Script);
-        var second = OffscreenHost.RenderFrame(scene.Create, frame, TestRender.Width, TestRender.Height, scene.Script);
-        Assert.That(second.SameAs(first), Is.True, $"{sceneId} frame {frame} rendered differently twice");
-    }
-
     /// <summary>
-    /// The window renders after every update; goldens render only their frame. They agree only if a
-    /// scene's frames leave nothing behind for the next one (GL state, or state changed in Render).
+    /// The window renders after every update; goldens render only their frame. The two must be byte-identical:
+    /// a difference means the scene is not deterministic (time or randomness from outside Update and a seeded
+    /// Random) or its frames leave something behind for the next one (GL state, or state changed in Render).
+    /// One loop over the catalogue proves both.
     /// </summary>
     [TestCaseSource(nameof(Scenes))]
-    public void RenderingEveryFrameAsTheWindowDoesChangesNothing(string sceneId)
+    public void RendersTheSameAloneAndAfterEveryFrame(string sceneId)
     {
         var scene = GameApplication.SceneCatalog.Find(sceneId);
         int frame = Math.Min(scene.GoldenFrames.Max(), ShortRun);
         var alone = OffscreenHost.RenderFrame(scene.Create, frame, TestRender.Width, TestRender.Height, scene.Script);
         var afterEveryFrame = OffscreenHost.Render(scene.Create, [frame], TestRender.Width, TestRender.Height, scene.Script, everyFrame: true)[0].Image;
-        var diff = GameFramework.Imaging.ImageDiff.Compare(alone, afterEveryFrame);
-        Assert.That(GameFramework.Imaging.ImageDiff.Passes(diff), Is.True, $"{sceneId} frame {frame}: {diff.Describe()}");
+        Assert.That(afterEveryFrame.SameAs(alone), Is.True,
+            $"{sceneId} frame {frame} rendered alone differs from the same frame after rendering every frame: " +
+            $"{GameFramework.Imaging.ImageDiff.Compare(alone, afterEveryFrame).Describe()}");
     }
 }

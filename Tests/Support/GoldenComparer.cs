@@ -1,3 +1,4 @@
+using System.Reflection;
 using System.Net;
 using System.Text;
 using GameFramework.Imaging;
@@ -12,8 +13,10 @@ public static class GoldenComparer
 {
     public const string BlessCommand = "dotnet run --project GameApplication -- render {0} --out Tests/Goldens";
 
-    /// <summary>Tests/Goldens in the source tree (goldens are also copied next to the test binary).</summary>
-    public static string GoldenRoot => Path.Combine(AppContext.BaseDirectory, "Goldens");
+    /// <summary>Tests/Goldens in the source tree this test assembly was built from.</summary>
+    public static string GoldenRoot { get; } = typeof(GoldenComparer).Assembly
+        .GetCustomAttributes<AssemblyMetadataAttribute>()
+        .Single(a => a.Key == "GoldenRoot").Value!;
 
     public static string FailureRoot =>
         Path.Combine(TestContext.CurrentContext.WorkDirectory, "golden-failures");
