@@ -5,7 +5,7 @@ using OpenTK.Graphics.OpenGL;
 namespace Tests.Chapter04;
 
 /// <summary>
-/// 1.4 on a bare context: the state defaults the section teaches (spec 01 §3), the attribute stack
+/// 1.4 on a bare context: the state defaults the section teaches (1.4.1), the attribute stack
 /// (1.4.10) and the error flag (1.4.2, §4). Each test gets a fresh context, so defaults are GL's own.
 /// </summary>
 public class GLStateTests

@@ -8,7 +8,7 @@ using Tests.Support;
 namespace Tests.Chapter04;
 
 /// <summary>
-/// Independent checks of the 1.4 scenes at 400x300, probing where the spec's NDC maths puts each
+/// Independent checks of the 1.4 scenes at 400x300, probing where the NDC maths of the book's vertices puts each
 /// primitive: col = (x + 1) * 200, row = (1 - y) * 150.
 /// </summary>
 public class PrimitiveSceneTests

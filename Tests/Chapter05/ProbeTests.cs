@@ -148,7 +148,7 @@ public class ProbeTests
         Matrix4.Translate(new Vector3(-1, 1, 0)) * Matrix4.Translate(new Vector3(x, y, 0)) * Matrix4.Translate(new Vector3(0, 1, 0))
         * Matrix4.AngleAxis(degrees, 1, 0, 0) * Matrix4.Translate(new Vector3(0, -1, 0)) * Matrix4.Scale(new Vector3(0.25f, 1, 0.25f));
 
-    // The spec's timeline: the left arm starts at -15 moving up at 50°/s, reaches +20 at t = 0.7 s
+    // The 1.5.9 timeline: the left arm starts at -15 moving up at 50°/s, reaches +20 at t = 0.7 s
     // (frame 42), turns, and reaches -20 at t = 1.5 s (frame 90).
     [TestCase("mr-roboto", 0, -15.0f)]
     [TestCase("mr-roboto", 42, 20.0f)]

@@ -3,7 +3,7 @@ using Tests.Support;
 namespace Tests.Chapter05;
 
 /// <summary>
-/// The spec's own expected screen positions (computed there by an independent re-implementation of the
+/// Expected screen positions for section 1.5 (computed by an independent re-implementation of the
 /// book's maths, at the book's 800x600), probed in 800x600 renders: a second opinion beside the probes
 /// projected with Math_Implementation.
 /// </summary>

@@ -20,7 +20,7 @@ public class SceneChecks
         return ((int)Math.Floor(x), (int)Math.Floor(y));
     }
 
-    /// <summary>The oracle's camera maths against the projected centres the chapter's spec computed at 800×600.</summary>
+    /// <summary>The oracle's camera maths against the projected centres computed independently for the 1.6 scenes at 800×600.</summary>
     [Test]
     public void CameraMathsMatchTheSpecsProjectedCentres()
     {

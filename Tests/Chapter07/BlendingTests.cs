@@ -67,7 +67,7 @@ public sealed class BlendingTests
     [Test]
     public void SphereCentresProjectWhereTheSpecMeasuredThem()
     {
-        // The spec's 800x600 positions, halved for the 400x300 goldens.
+        // Positions measured at the book's 800x600 (1.7.1), halved for the 400x300 probe renders.
         var red = Projector.ToPixel(BlendPractice.RedCenter, PracticeView);
         var blue = Projector.ToPixel(BlendPractice.BlueCenter, PracticeView);
         var green = Projector.ToPixel(BlendPractice.GreenCenter, PracticeView);

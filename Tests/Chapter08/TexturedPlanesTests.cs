@@ -40,7 +40,7 @@ public sealed class TexturedPlanesTests
     [Test]
     public void WhiteQuadCornersAreWhereTheSpecMeasuredThem()
     {
-        // The spec's 800x600 corners halved: TL (273,105), TR (433,90), BR (428,262), BL (295,316).
+        // The corners measured at 800x600 (1.8.10), halved: TL (273,105), TR (433,90), BR (428,262), BL (295,316).
         var tl = Projector.ToPixel(TaxiPoint(0, 0), View);
         var tr = Projector.ToPixel(TaxiPoint(1, 0), View);
         var br = Projector.ToPixel(TaxiPoint(1, 1), View);

@@ -10,7 +10,7 @@ using Tests.Support;
 namespace Tests.Chapter09;
 
 /// <summary>
-/// 1.9.2.3: the snowstorm's numbers (spec 1.6: emission arithmetic, ranges, lifetimes, steady state) and
+/// 1.9.2.3: the snowstorm's numbers (emission arithmetic, ranges, lifetimes, steady state) and
 /// its picture: flakes where our matrices put them, over the world and under the UI.
 /// </summary>
 public class SnowTests

@@ -4,7 +4,7 @@ using Tests.Support;
 
 namespace Tests.Framework;
 
-/// <summary>Independent checks of the 1.4.9 Sample at the book's 800x600, from the spec's NDC maths.</summary>
+/// <summary>Independent checks of the 1.4.9 Sample at the book's 800x600, from the NDC maths of its vertices.</summary>
 public class SampleTests
 {
     const int W = 800, H = 600;
@@ -30,7 +30,7 @@ public class SampleTests
         Pixels.AssertColor(image, px - 1, py - 1, Pixels.White, message: $"point at NDC ({ndcX}, {ndcY})");
     }
 
-    // The spec's probe table (pixel, expected), ±1 px.
+    // Probe table for the book's vertices (pixel, expected), ±1 px.
     [TestCase(65, 30, false, TestName = "between points")]
     [TestCase(310, 40, true, TestName = "inside a back-facing triangle")]
     [TestCase(340, 60, false, TestName = "lower-right half of a triangle cell")]

@@ -3,7 +3,7 @@ using Math_Implementation;
 namespace Tests.MathTests;
 
 /// <summary>
-/// The reference matrices of the chapter spec (1.5, "Reference values for unit tests"), computed
+/// Reference matrices for section 1.5's helpers, computed
 /// independently of this library. Row-major, column-vector convention; a transposed layout or a wrong sign
 /// fails these.
 /// </summary>

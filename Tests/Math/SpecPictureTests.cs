@@ -3,7 +3,7 @@ using Math_Implementation;
 namespace Tests.MathTests;
 
 /// <summary>
-/// Screen positions that the chapter spec (1.5) computed with an independent implementation of the book's
+/// Screen positions that were computed for section 1.5 with an independent implementation of the book's
 /// maths (800x600, origin top-left): our Matrix4/MatrixStack must put the book's scenes in the same places.
 /// These are the numbers the 1.5 scenes' pixel probes rely on.
 /// </summary>

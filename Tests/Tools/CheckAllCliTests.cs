@@ -5,7 +5,7 @@ using Tests.Support;
 
 namespace Tests.Tools;
 
-/// <summary>The "done when": <c>check --all</c> fails every in-tree starter and passes every reference.</summary>
+/// <summary><c>check --all</c> fails every in-tree starter and passes every reference.</summary>
 public class CheckAllCliTests
 {
     static string Folder(string name)
