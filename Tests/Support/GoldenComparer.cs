@@ -1,3 +1,4 @@
+using System.Reflection;
 using System.Net;
 using System.Text;
 using GameFramework.Imaging;
@@ -12,19 +13,10 @@ public static class GoldenComparer
 {
     public const string BlessCommand = "dotnet run --project GameApplication -- render {0} --out Tests/Goldens";
 
-    /// <summary>Tests/Goldens in the source tree, found above the test binary; the copy next to the binary only
-    /// when there is no source tree (a deleted or re-blessed golden must not live on in an incremental build).</summary>
-    public static string GoldenRoot { get; } = FindGoldenRoot();
-
-    static string FindGoldenRoot()
-    {
-        for (var dir = new DirectoryInfo(AppContext.BaseDirectory); dir != null; dir = dir.Parent)
-        {
-            string candidate = Path.Combine(dir.FullName, "Tests", "Goldens");
-            if (File.Exists(Path.Combine(dir.FullName, "OpenGL1X.sln")) && Directory.Exists(candidate)) return candidate;
-        }
-        return Path.Combine(AppContext.BaseDirectory, "Goldens");
-    }
+    /// <summary>Tests/Goldens in the source tree this test assembly was built from.</summary>
+    public static string GoldenRoot { get; } = typeof(GoldenComparer).Assembly
+        .GetCustomAttributes<AssemblyMetadataAttribute>()
+        .Single(a => a.Key == "GoldenRoot").Value!;
 
     public static string FailureRoot =>
         Path.Combine(TestContext.CurrentContext.WorkDirectory, "golden-failures");
