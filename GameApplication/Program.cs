@@ -96,7 +96,7 @@ public static class Program
         {
             var wanted = frames.Length > 0 ? frames : scene.GoldenFrames;
             progress.Working(scene.Id);
-            foreach (var (frame, image) in OffscreenHost.Render(scene.Create, wanted, size.Width, size.Height, scene.Script))
+            foreach (var (frame, image) in OffscreenHost.Render(scene.Create, wanted, size.Width, size.Height, scene.Script, scene.EveryFrame))
             {
                 var path = Path.Combine(outDir, scene.Id, $"frame-{frame}.png");
                 Png.Write(path, image);

@@ -17,10 +17,12 @@ namespace GameFramework;
 /// <param name="SameAs">An intended byte-identical twin: the golden frames of this scene equal those of another
 /// scene on purpose (a GL/custom twin, a demo whose lesson is that nothing changes), and why. A test lists every
 /// byte-identical pair of goldens of two scenes that no entry explains.</param>
+/// <param name="EveryFrame">The picture depends on state an earlier Render left behind (the lesson of a state
+/// left enabled): hosts render every frame up to a wanted one, as the window does, not only the wanted ones.</param>
 public sealed record SceneInfo(
     string Id, string Section, string SectionTitle, string Title, Func<Game> Create, int[] GoldenFrames,
     string Teaches, string Keys = "", bool IsExercise = false, InputScript? Script = null,
-    LessonDifference[]? MustDiffer = null, Twin? SameAs = null)
+    LessonDifference[]? MustDiffer = null, Twin? SameAs = null, bool EveryFrame = false)
 {
     public string Chapter => string.Join('.', Section.Split('.').Take(2));
 }

@@ -45,7 +45,7 @@ public class LessonTests
             string golden = GoldenPath(sceneId, frame);
             var image = scene.GoldenFrames.Contains(frame) && File.Exists(golden)
                 ? Png.Read(golden)
-                : OffscreenHost.RenderFrame(scene.Create, frame, TestRender.GoldenWidth, TestRender.GoldenHeight, scene.Script);
+                : OffscreenHost.RenderFrame(scene.Create, frame, TestRender.GoldenWidth, TestRender.GoldenHeight, scene.Script, everyFrame: scene.EveryFrame);
             Frames[(sceneId, frame)] = image;
             return image;
         }

@@ -48,6 +48,6 @@ public static class OffscreenHost
         return result;
     }
 
-    public static RgbaImage RenderFrame(Func<Game> create, int frame, int width, int height, InputScript? script = null, bool keepAlpha = false) =>
-        Render(create, [frame], width, height, script, keepAlpha: keepAlpha)[0].Image;
+    public static RgbaImage RenderFrame(Func<Game> create, int frame, int width, int height, InputScript? script = null, bool keepAlpha = false, bool everyFrame = false) =>
+        Render(create, [frame], width, height, script, everyFrame, keepAlpha)[0].Image;
 }

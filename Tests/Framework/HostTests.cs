@@ -136,7 +136,9 @@ public class HostTests
     {
         var scene = GameApplication.SceneCatalog.Find(sceneId);
         int frame = Math.Min(scene.GoldenFrames.Max(), ShortRun);
-        var alone = OffscreenHost.RenderFrame(scene.Create, frame, TestRender.Width, TestRender.Height, scene.Script);
+        // A scene whose lesson is state left behind by the previous Render (EveryFrame) is rendered after every
+        // frame by every host, so both renders are; what is left to check for it is determinism.
+        var alone = OffscreenHost.RenderFrame(scene.Create, frame, TestRender.Width, TestRender.Height, scene.Script, everyFrame: scene.EveryFrame);
         var afterEveryFrame = OffscreenHost.Render(scene.Create, [frame], TestRender.Width, TestRender.Height, scene.Script, everyFrame: true)[0].Image;
         Assert.That(afterEveryFrame.SameAs(alone), Is.True,
             $"{sceneId} frame {frame} rendered alone differs from the same frame after rendering every frame: " +

@@ -20,7 +20,7 @@ public static class TestRender
     public static RgbaImage Frame(string sceneId, int frame, int width = Width, int height = Height, bool keepAlpha = false)
     {
         var scene = SceneCatalog.Find(sceneId);
-        return OffscreenHost.RenderFrame(scene.Create, frame, width, height, scene.Script, keepAlpha);
+        return OffscreenHost.RenderFrame(scene.Create, frame, width, height, scene.Script, keepAlpha, scene.EveryFrame);
     }
 
     public static RgbaImage Frame(Func<Game> create, int frame, int width = Width, int height = Height, InputScript? script = null) =>
