@@ -1,9 +1,9 @@
 using System.CommandLine;
-using System.Net;
 using System.Text;
 using GameFramework;
 using GameFramework.Exercises;
 using GameFramework.Imaging;
+using GameApplication.Reports;
 
 namespace GameApplication.Cli;
 
@@ -79,12 +79,8 @@ public static class GalleryCommand
     public static string Html(IReadOnlyList<Card> cards, string outDir, string docsDir)
     {
         var chapters = cards.GroupBy(c => c.Scene.Chapter).ToList();
-        var html = new StringBuilder("<!doctype html><html lang=en><meta charset=utf-8><title>OpenGL1X gallery</title>");
-        html.Append("""
-            <style>
-            body{font-family:system-ui,sans-serif;margin:1.5em;color:#222;background:#fafafa}
+        var html = new HtmlPage("OpenGL1X gallery", """
             nav a{margin-right:1em}
-            h2{border-bottom:2px solid #5f9ea0;padding-bottom:.2em;margin-top:1.6em}
             h3{margin:.6em 0 .4em;color:#355;font-size:1em}
             .chapter{display:flex;flex-wrap:wrap;gap:0 18px;align-items:flex-start}
             .section{max-width:100%}
@@ -93,34 +89,34 @@ public static class GalleryCommand
             .card img.thumb{width:240px;height:180px;display:block;border:1px solid #999}
             .card code{font-weight:bold}
             .strip{display:flex;gap:3px;margin-top:4px}
-            .strip figure{margin:0;text-align:center;font-size:.75em;color:#555}
-            .strip img{width:70px;height:52px;border:1px solid #999;display:block}
+            .strip figure{margin:0}
+            .strip img{width:70px;height:52px}
             .exercise{background:#fd6;border-radius:3px;padding:0 4px;font-size:.85em}
-            .keys{color:#444}.failed{color:#c00}
-            </style>
+            .keys{color:#444}
             """);
-        html.Append($"<h1>OpenGL1X: every scene of the companion</h1><p>{cards.Count} scenes in book order, each at its golden frames (800x600). ")
-            .Append("Open one in the window with <code>dotnet run --project GameApplication -- window &lt;id&gt;</code>.</p><nav>");
-        foreach (var chapter in chapters) html.Append($"<a href=\"#chapter-{Encode(chapter.Key)}\">{Encode(chapter.Key)} {Encode(ChapterTitle(chapter.Key))}</a>");
-        html.Append("</nav>");
+        html.Heading(1, "OpenGL1X: every scene of the companion")
+            .Raw($"<p>{cards.Count} scenes in book order, each at its golden frames (800x600). ")
+            .Raw("Open one in the window with <code>dotnet run --project GameApplication -- window &lt;id&gt;</code>.</p><nav>");
+        foreach (var chapter in chapters) html.Raw($"<a href=\"#chapter-{Encode(chapter.Key)}\">{Encode(chapter.Key)} {Encode(ChapterTitle(chapter.Key))}</a>");
+        html.Raw("</nav>");
         foreach (var chapter in chapters)
         {
             string docsPage = Path.Combine(docsDir, chapter.Key + ".md");
             string docsLink = File.Exists(docsPage)
-                ? $" <small><a href=\"{Encode(Relative(outDir, docsPage))}\">chapter page</a></small>"
+                ? $" <small><a href=\"{Encode(HtmlPage.Link(outDir, docsPage))}\">chapter page</a></small>"
                 : " <small>(no chapter page yet)</small>";
-            html.Append($"<h2 id=\"chapter-{Encode(chapter.Key)}\">{Encode(chapter.Key)} {Encode(ChapterTitle(chapter.Key))}{docsLink}</h2>");
+            html.Raw($"<h2 id=\"chapter-{Encode(chapter.Key)}\">{Encode(chapter.Key)} {Encode(ChapterTitle(chapter.Key))}{docsLink}</h2>");
             // Sections flow side by side, so a chapter of many one-scene sections stays compact.
-            html.Append("<div class=chapter>");
+            html.Raw("<div class=chapter>");
             foreach (var section in chapter.GroupBy(c => (c.Scene.Section, c.Scene.SectionTitle)))
             {
-                html.Append($"<div class=section><h3>{Encode(section.Key.Section)} {Encode(section.Key.SectionTitle)}</h3><div class=cards>");
-                foreach (var card in section) html.Append(CardHtml(card, outDir, docsPage));
-                html.Append("</div></div>");
+                html.Raw($"<div class=section><h3>{Encode(section.Key.Section)} {Encode(section.Key.SectionTitle)}</h3><div class=cards>");
+                foreach (var card in section) html.Raw(CardHtml(card, outDir, docsPage));
+                html.Raw("</div></div>");
             }
-            html.Append("</div>");
+            html.Raw("</div>");
         }
-        return html.Append("</html>\n").ToString();
+        return html.ToString();
     }
 
     static string CardHtml(Card card, string outDir, string docsPage)
@@ -138,17 +134,14 @@ public static class GalleryCommand
         {
             html.Append("<div class=strip>");
             foreach (var frame in card.Frames)
-                html.Append($"<figure><a href=\"{Encode(s.Id)}/frame-{frame}.png\"><img src=\"{Encode(s.Id)}/frame-{frame}.png\" alt=\"frame {frame}\"></a>frame {frame}</figure>");
+                html.Append(HtmlPage.Figure($"{s.Id}/frame-{frame}.png", $"frame {frame}", $"frame {frame}"));
             html.Append("</div>");
         }
-        if (File.Exists(docsPage)) html.Append($"<div><a href=\"{Encode(Relative(outDir, docsPage))}\">docs: {Encode(Path.GetFileName(docsPage))}</a></div>");
+        if (File.Exists(docsPage)) html.Append($"<div><a href=\"{Encode(HtmlPage.Link(outDir, docsPage))}\">docs: {Encode(Path.GetFileName(docsPage))}</a></div>");
         return html.Append("</div>").ToString();
     }
 
     public static string ChapterTitle(string chapter) => ChapterTitles.TryGetValue(chapter, out var title) ? title : "";
 
-    static string Relative(string fromFolder, string file) =>
-        Path.GetRelativePath(Path.GetFullPath(fromFolder), Path.GetFullPath(file)).Replace('\\', '/');
-
-    static string Encode(string text) => WebUtility.HtmlEncode(text);
+    static string Encode(string text) => HtmlPage.Encode(text);
 }

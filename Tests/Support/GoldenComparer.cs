@@ -1,6 +1,5 @@
 using System.Reflection;
-using System.Net;
-using System.Text;
+using GameApplication.Reports;
 using GameFramework.Imaging;
 
 namespace Tests.Support;
@@ -63,15 +62,13 @@ public static class GoldenComparer
         {
             if (!Reports.TryGetValue(root, out var failures)) Reports[root] = failures = [];
             failures.Add((name, message, actual, expected, diff));
-            var html = new StringBuilder("<!doctype html><meta charset=utf-8><title>Golden failures</title>")
-                .Append("<style>body{font-family:sans-serif}td{vertical-align:top}img{max-width:400px;image-rendering:pixelated}</style>")
-                .Append($"<h1>{failures.Count} golden failure(s)</h1><table><tr><th>actual</th><th>expected</th><th>diff (magenta = differs)</th></tr>");
+            var html = new HtmlPage("Golden failures").Heading(1, $"{failures.Count} golden failure(s)");
             foreach (var f in failures)
-                html.Append($"<tr><td colspan=3><h2>{WebUtility.HtmlEncode(f.Name)}</h2>{WebUtility.HtmlEncode(f.Message)}</td></tr>")
-                    .Append($"<tr><td><img src=\"{Path.GetFileName(f.Actual)}\"></td><td><img src=\"{Path.GetFileName(f.Expected)}\"></td><td><img src=\"{Path.GetFileName(f.Diff)}\"></td></tr>");
-            html.Append("</table>");
-            string page = Path.Combine(root, "index.html");
-            File.WriteAllText(page, html.ToString());
+                html.Heading(2, f.Name).Paragraph(f.Message)
+                    .Raw(HtmlPage.Figure(Path.GetFileName(f.Actual), "actual", "actual"))
+                    .Raw(HtmlPage.Figure(Path.GetFileName(f.Expected), "expected", "expected"))
+                    .Raw(HtmlPage.Figure(Path.GetFileName(f.Diff), "diff (magenta = differs)", "diff"));
+            string page = html.Write(Path.Combine(root, "index.html"));
             return page;
         }
     }
