@@ -1,4 +1,6 @@
 using System.CommandLine;
+using System.Globalization;
+using GameApplication.Cli;
 using GameFramework;
 using GameFramework.Hosting;
 using GameFramework.Imaging;
@@ -17,20 +19,32 @@ public static class Program
     [STAThread]
     public static int Main(string[] args)
     {
+        // What a student, an instructor or CI reads never depends on the machine's locale (LANG=de_DE
+        // would print 98,750 % and parse 0,5).
+        CultureInfo.DefaultThreadCurrentCulture = CultureInfo.DefaultThreadCurrentUICulture = CultureInfo.InvariantCulture;
+        CultureInfo.CurrentCulture = CultureInfo.CurrentUICulture = CultureInfo.InvariantCulture;
+        return Run(args, Console.Out, Console.Error);
+    }
+
+    /// <summary>Parses and runs one command line; the library's exceptions become one line on <paramref name="stderr"/> and an exit code.</summary>
+    public static int Run(string[] args, TextWriter stdout, TextWriter stderr)
+    {
         try
         {
             var parsed = BuildCommands().Parse(args);
             if (parsed.Errors.Count > 0)
             {
-                foreach (var error in parsed.Errors) Console.Error.WriteLine($"error: {error.Message}");
-                Console.Error.WriteLine("Run with --help for usage.");
-                return 2;
+                foreach (var error in parsed.Errors) stderr.WriteLine($"error: {ExitCodes.OneLine(error.Message)}");
+                stderr.WriteLine("Run with --help for usage.");
+                return ExitCodes.Usage;
             }
-            return parsed.Invoke(new InvocationConfiguration { EnableDefaultExceptionHandler = false });
+            return parsed.Invoke(new InvocationConfiguration { EnableDefaultExceptionHandler = false, Output = stdout, Error = stderr });
         }
-        catch (UserError e) { Console.Error.WriteLine($"error: {e.Message}"); return 2; }
-        catch (EnvironmentError e) { Console.Error.WriteLine($"error: {e.Message}"); return 1; }
-        catch (GLErrorException e) { Console.Error.WriteLine($"error: {e.Message}"); return 1; }
+        catch (Exception e) when (ExitCodes.Of(e) is int code)
+        {
+            stderr.WriteLine(ExitCodes.Line(e));
+            return code;
+        }
     }
 
     static RootCommand BuildCommands()

@@ -68,7 +68,7 @@ public sealed class MeshManager
     /// <summary>Loads an OBJ file into a vertex buffer (or returns the handle it already has, adding a reference).</summary>
     /// <param name="path">Relative to the application folder (e.g. <c>Assets/Meshes/test_object.obj</c>) or absolute.</param>
     /// <returns>The mesh's handle for <see cref="GetModel"/> and <see cref="UnloadModel"/>.</returns>
-    /// <exception cref="UserError">The file is missing or not valid OBJ; the message names file and line.</exception>
+    /// <exception cref="InvalidDataException">The file is missing or not valid OBJ; the message names file and line.</exception>
     public int LoadModel(string path)
     {
         InitCheck(nameof(LoadModel));

@@ -35,7 +35,7 @@ public sealed class ObjMesh
 /// Comments, blank lines, CRLF, a byte-order mark, tabs and leading spaces are fine; <c>o</c>, <c>g</c>,
 /// <c>s</c>, <c>usemtl</c>, <c>mtllib</c> and the other OBJ statements that do not describe polygons are
 /// accepted and ignored. Anything else — a line that is not OBJ, a missing or out-of-range index, a
-/// word where a number belongs — is a <see cref="UserError"/> naming the file and line.
+/// word where a number belongs — is an <see cref="InvalidDataException"/> naming the file and line.
 /// </summary>
 public static class ObjLoader
 {
@@ -47,7 +47,9 @@ public static class ObjLoader
         "step", "curv", "curv2", "surf", "parm", "trim", "hole", "scrv", "sp", "end", "con",
     ];
 
-    /// <exception cref="UserError">The file is missing, unreadable or not valid OBJ.</exception>
+    /// <exception cref="FileNotFoundException">The file does not exist.</exception>
+    /// <exception cref="IOException">The file cannot be opened.</exception>
+    /// <exception cref="InvalidDataException">The file is not valid OBJ; the message names file and line.</exception>
     public static ObjMesh Load(string path)
     {
         StreamReader reader;
@@ -56,15 +58,19 @@ public static class ObjLoader
             // detectEncodingFromByteOrderMarks drops a UTF-8 (or UTF-16) byte-order mark.
             reader = new StreamReader(path, Encoding.UTF8, detectEncodingFromByteOrderMarks: true);
         }
+        catch (Exception e) when (e is FileNotFoundException or DirectoryNotFoundException)
+        {
+            throw new FileNotFoundException($"{path}: no such OBJ file", path);
+        }
         catch (Exception e) when (e is IOException or UnauthorizedAccessException or ArgumentException or NotSupportedException)
         {
-            throw new UserError($"{path}: cannot open OBJ file: {e.Message}");
+            throw new IOException($"{path}: cannot open OBJ file: {e.Message}");
         }
         using (reader) return Parse(reader, path);
     }
 
     /// <summary>Parses OBJ text; <paramref name="fileName"/> is only used in error messages.</summary>
-    /// <exception cref="UserError">A line is not valid OBJ.</exception>
+    /// <exception cref="InvalidDataException">A line is not valid OBJ.</exception>
     public static ObjMesh Parse(TextReader reader, string fileName)
     {
         var state = new ParseState(fileName);
@@ -90,7 +96,7 @@ public static class ObjLoader
         bool? facesHaveNormals, facesHaveUvs;
         int formLine;
 
-        UserError Error(string message) => new($"{fileName}:{LineNumber}: {message}");
+        InvalidDataException Error(string message) => new($"{fileName}:{LineNumber}: {message}");
 
         public void ParseLine(string line)
         {

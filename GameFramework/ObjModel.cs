@@ -19,7 +19,7 @@ public class OBJModel
     protected int numUvs = 0;
 
     /// <summary>Reads <paramref name="path"/> and uploads it; needs a current GL context.</summary>
-    /// <exception cref="UserError">The file is missing or not valid OBJ.</exception>
+    /// <exception cref="InvalidDataException">The file is missing or not valid OBJ.</exception>
     public OBJModel(string path) : this(ObjLoader.Load(path)) { }
 
     public OBJModel(ObjMesh mesh)

@@ -24,7 +24,7 @@ public static class Primitives
     /// <summary>The book's <c>DrawSphere(int ndiv = 2)</c>: a subdivided icosahedron of radius 1,
     /// 20·4^ndiv triangles, smooth normals (the unit position), spherical texture coordinates (u around Y,
     /// v from the bottom pole up; triangles across the seam at -X carry u a little past 1, so use Repeat).</summary>
-    /// <exception cref="UserError">ndiv is negative or above <see cref="MaxSphereSubdivision"/>.</exception>
+    /// <exception cref="ArgumentOutOfRangeException">ndiv is negative or above <see cref="MaxSphereSubdivision"/>.</exception>
     public static void DrawSphere(int ndiv = 2) => Emit(SphereTriangles(ndiv));
 
     /// <summary>
@@ -34,7 +34,7 @@ public static class Primitives
     /// radius), <paramref name="numc"/> the sides of the tube's cross-section, <paramref name="numt"/> the
     /// segments around the ring. Normals are the true tube normals, not the normalised position.
     /// </summary>
-    /// <exception cref="UserError">A radius is not positive, or numc &lt; 3, or numt &lt; 3.</exception>
+    /// <exception cref="ArgumentOutOfRangeException">A radius is not positive, or numc &lt; 3, or numt &lt; 3.</exception>
     public static void Torus(float ringRadius = 0.2f, float tubeRadius = 0.8f, int numc = 6, int numt = 12) =>
         Emit(TorusTriangles(ringRadius, tubeRadius, numc, numt));
 
@@ -47,7 +47,7 @@ public static class Primitives
     /// split into 4^subdiv quads (two triangles each) so per-vertex lighting can show a light pool on it.
     /// Texture coordinates run 0..1 across the whole square (u along +X, v along -Z).
     /// </summary>
-    /// <exception cref="UserError">halfSize is not positive, or subdiv is outside 0..<see cref="MaxPlaneSubdivision"/>.</exception>
+    /// <exception cref="ArgumentOutOfRangeException">halfSize is not positive, or subdiv is outside 0..<see cref="MaxPlaneSubdivision"/>.</exception>
     public static void DrawPlane(float halfSize = 1.0f, float y = 0.0f, int subdiv = 0) =>
         Emit(PlaneTriangles(halfSize, y, subdiv));
 
@@ -146,21 +146,21 @@ public static class Primitives
         lock (cacheLock) return cube ??= BuildCube();
     }
 
-    /// <exception cref="UserError">ndiv is negative or above <see cref="MaxSphereSubdivision"/>.</exception>
+    /// <exception cref="ArgumentOutOfRangeException">ndiv is negative or above <see cref="MaxSphereSubdivision"/>.</exception>
     public static IReadOnlyList<PrimitiveVertex> SphereTriangles(int ndiv = 2)
     {
         if (ndiv < 0 || ndiv > MaxSphereSubdivision)
-            throw new UserError($"Primitives.DrawSphere: ndiv {ndiv} is outside 0..{MaxSphereSubdivision} (20·4^ndiv triangles)");
+            throw new ArgumentOutOfRangeException(nameof(ndiv), $"Primitives.DrawSphere: ndiv {ndiv} is outside 0..{MaxSphereSubdivision} (20·4^ndiv triangles)");
         lock (cacheLock) return spheres[ndiv] ??= BuildSphere(ndiv);
     }
 
-    /// <exception cref="UserError">A radius is not positive, or numc &lt; 3, or numt &lt; 3.</exception>
+    /// <exception cref="ArgumentOutOfRangeException">A radius is not positive, or numc &lt; 3, or numt &lt; 3.</exception>
     public static IReadOnlyList<PrimitiveVertex> TorusTriangles(float ringRadius = 0.2f, float tubeRadius = 0.8f, int numc = 6, int numt = 12)
     {
         if (!(ringRadius > 0) || !(tubeRadius > 0))
-            throw new UserError($"Primitives.Torus: ringRadius {ringRadius} and tubeRadius {tubeRadius} must both be positive");
+            throw new ArgumentOutOfRangeException(ringRadius > 0 ? nameof(tubeRadius) : nameof(ringRadius), $"Primitives.Torus: ringRadius {ringRadius} and tubeRadius {tubeRadius} must both be positive");
         if (numc < 3 || numt < 3)
-            throw new UserError($"Primitives.Torus: numc {numc} and numt {numt} must both be at least 3");
+            throw new ArgumentOutOfRangeException(numc < 3 ? nameof(numc) : nameof(numt), $"Primitives.Torus: numc {numc} and numt {numt} must both be at least 3");
         lock (cacheLock)
         {
             var key = (ringRadius, tubeRadius, numc, numt);
@@ -169,13 +169,13 @@ public static class Primitives
         }
     }
 
-    /// <exception cref="UserError">halfSize is not positive, or subdiv is outside 0..<see cref="MaxPlaneSubdivision"/>.</exception>
+    /// <exception cref="ArgumentOutOfRangeException">halfSize is not positive, or subdiv is outside 0..<see cref="MaxPlaneSubdivision"/>.</exception>
     public static IReadOnlyList<PrimitiveVertex> PlaneTriangles(float halfSize = 1.0f, float y = 0.0f, int subdiv = 0)
     {
         if (!(halfSize > 0))
-            throw new UserError($"Primitives.DrawPlane: halfSize {halfSize} must be positive");
+            throw new ArgumentOutOfRangeException(nameof(halfSize), $"Primitives.DrawPlane: halfSize {halfSize} must be positive");
         if (subdiv < 0 || subdiv > MaxPlaneSubdivision)
-            throw new UserError($"Primitives.DrawPlane: subdiv {subdiv} is outside 0..{MaxPlaneSubdivision} (4^subdiv quads)");
+            throw new ArgumentOutOfRangeException(nameof(subdiv), $"Primitives.DrawPlane: subdiv {subdiv} is outside 0..{MaxPlaneSubdivision} (4^subdiv quads)");
         lock (cacheLock)
         {
             var key = (halfSize, y, subdiv);

@@ -87,7 +87,8 @@ public sealed class TextureManager
     /// <param name="generateMipmaps">Build the mip chain with <c>GL.GenerateMipmap</c> and filter with it
     /// (<c>LinearMipmapLinear</c>, or <c>NearestMipmapNearest</c> with nearest filtering).</param>
     /// <returns>The texture's handle for the other methods (not the GL name: see <see cref="GetGLHandle"/>).</returns>
-    /// <exception cref="UserError">The file is missing, not a valid image, or too large for this GL; the message names it.</exception>
+    /// <exception cref="FileNotFoundException">The file is missing.</exception>
+    /// <exception cref="InvalidDataException">The file is not a valid image, or too large for this GL; the message names it.</exception>
     public int LoadTexture(string texturePath, bool useNearestFiltering = false, bool generateMipmaps = false)
     {
         InitCheck(nameof(LoadTexture));
@@ -149,7 +150,7 @@ public sealed class TextureManager
         var image = Png.Read(fullPath);
         GL.GetInteger(GetPName.MaxTextureSize, out int maxSize);
         if (image.Width > maxSize || image.Height > maxSize)
-            throw new UserError($"{fullPath}: {image.Width}x{image.Height} is larger than this OpenGL's maximum texture size {maxSize}");
+            throw new InvalidDataException($"{fullPath}: {image.Width}x{image.Height} is larger than this OpenGL's maximum texture size {maxSize}");
         if (!IsPowerOfTwo(image.Width) || !IsPowerOfTwo(image.Height))
             Warning($"{fullPath}: size {image.Width}x{image.Height} is not a power of two (OpenGL 1.x needs power-of-two textures)");
         if (image.Width > LargeSize || image.Height > LargeSize)

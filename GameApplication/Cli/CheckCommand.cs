@@ -1,7 +1,7 @@
 using System.CommandLine;
 using System.Reflection;
 using GameFramework;
-using GameFramework.Exercises;
+using GameApplication.Grading;
 
 namespace GameApplication.Cli;
 

@@ -2,7 +2,7 @@ using System.CommandLine;
 using System.Net;
 using System.Text;
 using GameFramework;
-using GameFramework.Exercises;
+using GameApplication.Grading;
 using GameFramework.Imaging;
 
 namespace GameApplication.Cli;

@@ -34,7 +34,7 @@ public sealed unsafe class OffscreenContext : IDisposable
             AccumulationBits = 0;
             context = OSMesa.CreateContext(24, 8, 0);
         }
-        if (context == IntPtr.Zero) throw new EnvironmentError("OSMesaCreateContextExt failed: libOSMesa could not create an RGBA context.");
+        if (context == IntPtr.Zero) throw new OffscreenUnavailableException("OSMesaCreateContextExt failed: libOSMesa could not create an RGBA context");
         Resize(width, height);
         openTK = new GraphicsContext(new ContextHandle(context), OSMesa.GetProcAddress,
             () => new ContextHandle(OSMesa.GetCurrentContext()));
@@ -47,7 +47,7 @@ public sealed unsafe class OffscreenContext : IDisposable
         var old = buffer;
         buffer = (byte*)NativeMemory.AllocZeroed((nuint)width * (nuint)height * 4);
         if (!OSMesa.MakeCurrent(context, buffer, width, height))
-            throw new EnvironmentError($"OSMesaMakeCurrent failed for {width}x{height}.");
+            throw new OffscreenUnavailableException($"OSMesaMakeCurrent failed for {width}x{height}");
         if (old != null) NativeMemory.Free(old);
         Width = width;
         Height = height;
@@ -58,10 +58,12 @@ public sealed unsafe class OffscreenContext : IDisposable
     /// <summary>Sizes above this are refused: OSMesa's maximum viewport.</summary>
     public const int MaxSize = 16384;
 
+    /// <exception cref="ArgumentOutOfRangeException">A side is outside 1..<see cref="MaxSize"/>.</exception>
     public static void CheckSize(int width, int height)
     {
         if (width <= 0 || height <= 0 || width > MaxSize || height > MaxSize)
-            throw new UserError($"size {width}x{height} is not usable: width and height must be 1..{MaxSize}");
+            throw new ArgumentOutOfRangeException(width <= 0 || width > MaxSize ? nameof(width) : nameof(height),
+                $"size {width}x{height} is not usable: width and height must be 1..{MaxSize}");
     }
 
     public void Dispose()
@@ -74,3 +76,6 @@ public sealed unsafe class OffscreenContext : IDisposable
         buffer = null;
     }
 }
+
+/// <summary>libOSMesa loaded but cannot give a context (out of memory, a broken build): nothing can be rendered offscreen.</summary>
+public sealed class OffscreenUnavailableException(string message) : InvalidOperationException(message);

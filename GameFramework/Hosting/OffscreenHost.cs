@@ -16,7 +16,7 @@ public static class OffscreenHost
     {
         var wanted = frames.Distinct().Order().ToArray();
         if (wanted.Length == 0) throw new ArgumentException("no frames to render", nameof(frames));
-        if (wanted[0] < 0) throw new UserError($"frame {wanted[0]} is negative: frames count updates from 0");
+        if (wanted[0] < 0) throw new ArgumentOutOfRangeException(nameof(frames), $"frame {wanted[0]} is negative: frames count updates from 0");
         script ??= InputScript.None;
 
         using var context = new OffscreenContext(width, height);

@@ -7,7 +7,7 @@ public sealed record DiffResult(
     public double Fraction => TotalPixels == 0 ? 1 : DifferingPixels / (double)TotalPixels;
 
     public string Describe() => SizeMismatch ??
-        $"{DifferingPixels} of {TotalPixels} pixels differ ({Fraction:P3}); worst channel delta {WorstDelta} at ({WorstX},{WorstY})";
+        string.Create(System.Globalization.CultureInfo.InvariantCulture, $"{DifferingPixels} of {TotalPixels} pixels differ ({Fraction * 100:0.000}%); worst channel delta {WorstDelta} at ({WorstX},{WorstY})");
 }
 
 /// <summary>

@@ -7,14 +7,20 @@ namespace GameFramework.Imaging;
 public static class Png
 {
     /// <summary>Reads a PNG (or any format stb reads) as RGBA, rows top first.</summary>
-    /// <exception cref="UserError">The file is missing or is not a readable image; the message names it.</exception>
+    /// <exception cref="FileNotFoundException">The file does not exist.</exception>
+    /// <exception cref="IOException">The file cannot be read.</exception>
+    /// <exception cref="InvalidDataException">The file is not a readable image; the message names it.</exception>
     public static RgbaImage Read(string path)
     {
         byte[] bytes;
         try { bytes = File.ReadAllBytes(path); }
+        catch (Exception e) when (e is FileNotFoundException or DirectoryNotFoundException)
+        {
+            throw new FileNotFoundException($"{path}: no such image file", path);
+        }
         catch (Exception e) when (e is IOException or UnauthorizedAccessException)
         {
-            throw new UserError($"{path}: cannot read image ({e.Message})");
+            throw new IOException($"{path}: cannot read image ({e.Message})");
         }
         return Decode(bytes, path);
     }
@@ -25,10 +31,10 @@ public static class Png
         try { result = ImageResult.FromMemory(bytes, StbImageSharp.ColorComponents.RedGreenBlueAlpha); }
         catch (Exception e) // stb reports a corrupt file with a bare Exception
         {
-            throw new UserError($"{nameForErrors}: not a valid image ({e.Message})");
+            throw new InvalidDataException($"{nameForErrors}: not a valid image ({e.Message})");
         }
         if (result?.Data == null || result.Width <= 0 || result.Height <= 0)
-            throw new UserError($"{nameForErrors}: not a valid image");
+            throw new InvalidDataException($"{nameForErrors}: not a valid image");
         return new RgbaImage(result.Width, result.Height, result.Data);
     }
 
@@ -40,7 +46,7 @@ public static class Png
     }
 
     /// <summary>Writes <paramref name="image"/> as PNG, creating the folder.</summary>
-    /// <exception cref="UserError">The path cannot be written; the message names it.</exception>
+    /// <exception cref="IOException">The path cannot be written; the message names it.</exception>
     public static void Write(string path, RgbaImage image)
     {
         try
@@ -51,7 +57,7 @@ public static class Png
         }
         catch (Exception e) when (e is IOException or UnauthorizedAccessException)
         {
-            throw new UserError($"{path}: cannot write image ({e.Message})");
+            throw new IOException($"{path}: cannot write image ({e.Message})");
         }
     }
 }

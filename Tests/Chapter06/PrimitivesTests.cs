@@ -116,10 +116,10 @@ public class PrimitivesTests
     [Test]
     public void BadArgumentsGiveAClearError()
     {
-        Assert.That(() => Primitives.SphereTriangles(-1), Throws.TypeOf<UserError>().With.Message.Contains("ndiv -1"));
-        Assert.That(() => Primitives.SphereTriangles(99), Throws.TypeOf<UserError>().With.Message.Contains("ndiv 99"));
-        Assert.That(() => Primitives.TorusTriangles(0.2f, 0.8f, 2, 12), Throws.TypeOf<UserError>().With.Message.Contains("numc 2"));
-        Assert.That(() => Primitives.TorusTriangles(-1f, 0.8f), Throws.TypeOf<UserError>().With.Message.Contains("ringRadius -1"));
-        Assert.That(() => Primitives.PlaneTriangles(1, 0, 12), Throws.TypeOf<UserError>().With.Message.Contains("subdiv 12"));
+        Assert.That(() => Primitives.SphereTriangles(-1), Throws.TypeOf<ArgumentOutOfRangeException>().With.Message.Contains("ndiv -1"));
+        Assert.That(() => Primitives.SphereTriangles(99), Throws.TypeOf<ArgumentOutOfRangeException>().With.Message.Contains("ndiv 99"));
+        Assert.That(() => Primitives.TorusTriangles(0.2f, 0.8f, 2, 12), Throws.TypeOf<ArgumentOutOfRangeException>().With.Message.Contains("numc 2"));
+        Assert.That(() => Primitives.TorusTriangles(-1f, 0.8f), Throws.TypeOf<ArgumentOutOfRangeException>().With.Message.Contains("ringRadius -1"));
+        Assert.That(() => Primitives.PlaneTriangles(1, 0, 12), Throws.TypeOf<ArgumentOutOfRangeException>().With.Message.Contains("subdiv 12"));
     }
 }

@@ -95,7 +95,7 @@ public class MeshManagerTests
         Assert.Throws<ArgumentOutOfRangeException>(() => manager.UnloadModel(-1));
         string broken = Path.Combine(TestContext.CurrentContext.WorkDirectory, "broken.obj");
         File.WriteAllText(broken, "v 0 0 0\nf 1 2 3\n");
-        var e = Assert.Throws<UserError>(() => manager.LoadModel(broken))!;
+        var e = Assert.Throws<InvalidDataException>(() => manager.LoadModel(broken))!;
         Assert.That(e.Message, Does.Contain("broken.obj:2:"));
         Assert.That(manager.LoadedCount, Is.Zero);
     }

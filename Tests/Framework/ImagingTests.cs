@@ -71,8 +71,8 @@ public class ImagingTests
         File.WriteAllBytes(corrupt, [0x89, (byte)'P', (byte)'N', (byte)'G', 1, 2, 3]);
         Assert.Multiple(() =>
         {
-            Assert.That(() => Png.Read(missing), Throws.TypeOf<UserError>().With.Message.Contains("missing.png"));
-            Assert.That(() => Png.Read(corrupt), Throws.TypeOf<UserError>().With.Message.Contains("corrupt.png"));
+            Assert.That(() => Png.Read(missing), Throws.TypeOf<FileNotFoundException>().With.Message.Contains("missing.png"));
+            Assert.That(() => Png.Read(corrupt), Throws.TypeOf<InvalidDataException>().With.Message.Contains("corrupt.png"));
         });
     }
 }

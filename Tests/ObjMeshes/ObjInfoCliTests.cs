@@ -34,6 +34,6 @@ public class ObjInfoCliTests
     {
         var result = Cli.Run("obj-info", "no-such-file.obj");
         Assert.That(result.ExitCode, Is.EqualTo(2));
-        Assert.That(result.Stderr.Trim(), Does.StartWith("error: no-such-file.obj: cannot open OBJ file"));
+        Assert.That(result.Stderr.Trim(), Is.EqualTo("error: no-such-file.obj: no such OBJ file"));
     }
 }

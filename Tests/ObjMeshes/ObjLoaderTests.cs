@@ -93,7 +93,7 @@ public class ObjLoaderTests
     }
 
     static string ErrorOf(string text) =>
-        Assert.Throws<UserError>(() => ObjLoader.Parse(text, "broken.obj"))!.Message;
+        Assert.Throws<InvalidDataException>(() => ObjLoader.Parse(text, "broken.obj"))!.Message;
 
     [TestCase("v 1 2\n", 1, "'v' needs 3 to 7 numbers")]
     [TestCase(Square + "f 1 2\n", 5, "a face needs at least 3 vertices")]
@@ -119,10 +119,10 @@ public class ObjLoaderTests
     }
 
     [Test]
-    public void A_missing_file_is_a_user_error_naming_it()
+    public void A_missing_file_is_file_not_found_naming_it()
     {
-        var e = Assert.Throws<UserError>(() => ObjLoader.Load("no/such/mesh.obj"))!;
-        Assert.That(e.Message, Does.StartWith("no/such/mesh.obj: cannot open OBJ file"));
+        var e = Assert.Throws<FileNotFoundException>(() => ObjLoader.Load("no/such/mesh.obj"))!;
+        Assert.That(e.Message, Is.EqualTo("no/such/mesh.obj: no such OBJ file"));
     }
 
     [Test]
@@ -130,7 +130,7 @@ public class ObjLoaderTests
     {
         string path = Path.Combine(TestContext.CurrentContext.WorkDirectory, "not-an-obj.obj");
         File.WriteAllBytes(path, [0x89, (byte)'P', (byte)'N', (byte)'G', 13, 10, 26, 10, 0, 0, 0, 13]);
-        var e = Assert.Throws<UserError>(() => ObjLoader.Load(path))!;
+        var e = Assert.Throws<InvalidDataException>(() => ObjLoader.Load(path))!;
         Assert.That(e.Message, Does.Contain(":1: "));
     }
 }

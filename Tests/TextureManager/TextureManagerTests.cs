@@ -138,30 +138,30 @@ public sealed class TextureManagerTests
     }
 
     [Test]
-    public void AnImageBeyondTheMaximumTextureSizeIsAUserError()
+    public void AnImageBeyondTheMaximumTextureSizeIsInvalidData()
     {
         GL.GetInteger(GetPName.MaxTextureSize, out int max);
         var path = WritePng("too_wide.png", max + 1, 1);
         Assert.That(() => manager.LoadTexture(path),
-            Throws.TypeOf<UserError>().With.Message.Contains("too_wide.png").And.Message.Contains("maximum texture size"));
+            Throws.TypeOf<InvalidDataException>().With.Message.Contains("too_wide.png").And.Message.Contains("maximum texture size"));
         Assert.That(manager.LoadedCount, Is.Zero);
         GLCheck.ThrowIfError("refused upload");
     }
 
     [Test]
-    public void AMissingFileIsAUserErrorNamingIt()
+    public void AMissingFileIsFileNotFoundNamingIt()
     {
         Assert.That(() => manager.LoadTexture("Assets/no_such_texture.png"),
-            Throws.TypeOf<UserError>().With.Message.Contains("no_such_texture.png"));
+            Throws.TypeOf<FileNotFoundException>().With.Message.Contains("no_such_texture.png"));
         Assert.That(manager.LoadedCount, Is.Zero);
     }
 
     [Test]
-    public void ACorruptFileIsAUserErrorNamingIt()
+    public void ACorruptFileIsInvalidDataNamingIt()
     {
         var path = Path.Combine(folder, "corrupt.png");
         File.WriteAllBytes(path, [0x89, (byte)'P', (byte)'N', (byte)'G', 1, 2, 3, 4, 5]);
-        Assert.That(() => manager.LoadTexture(path), Throws.TypeOf<UserError>().With.Message.Contains("corrupt.png"));
+        Assert.That(() => manager.LoadTexture(path), Throws.TypeOf<InvalidDataException>().With.Message.Contains("corrupt.png"));
         Assert.That(manager.LoadedCount, Is.Zero);
         GLCheck.ThrowIfError("failed load");
     }

@@ -1,5 +1,6 @@
 using GameApplication;
 using GameApplication.Cli;
+using GameApplication.Grading;
 using GameFramework.Exercises;
 
 namespace Tests.Tools;

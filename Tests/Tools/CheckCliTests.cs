@@ -1,3 +1,4 @@
+using GameApplication;
 using GameApplication.Cli;
 using Tests.Support;
 

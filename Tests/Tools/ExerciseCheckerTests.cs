@@ -1,3 +1,4 @@
+using GameApplication.Grading;
 using GameFramework.Exercises;
 using GameFramework.Imaging;
 using Tests.Support;

@@ -1,4 +1,6 @@
+using GameApplication;
 using GameFramework;
+using GameApplication.Grading;
 using GameFramework.Exercises;
 
 namespace Tests.Tools;

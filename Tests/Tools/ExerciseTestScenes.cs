@@ -1,4 +1,5 @@
 using GameFramework;
+using GameApplication.Grading;
 using GameFramework.Exercises;
 using OpenTK.Graphics.OpenGL;
 

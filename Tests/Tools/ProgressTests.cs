@@ -1,4 +1,4 @@
-using GameFramework;
+using GameApplication.Cli;
 
 namespace Tests.Tools;
 

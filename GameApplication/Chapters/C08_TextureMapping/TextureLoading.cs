@@ -12,7 +12,7 @@ namespace GameApplication.Chapters.C08_TextureMapping;
 /// </summary>
 public static class TextureLoading
 {
-    /// <exception cref="GameFramework.UserError">The file is missing or not an image; the message names it.</exception>
+    /// <exception cref="InvalidDataException">The file is missing or not an image; the message names it.</exception>
     public static int LoadGLTexture(string filename, out int width, out int height, bool nearest)
     {
         if (string.IsNullOrEmpty(filename)) throw new ArgumentException("Load texture file path was null", nameof(filename));

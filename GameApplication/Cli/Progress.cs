@@ -1,4 +1,4 @@
-namespace GameFramework;
+namespace GameApplication.Cli;
 
 /// <summary>
 /// Progress of a batch (<c>render --all</c>, <c>gallery</c>, <c>check --all</c>). On a terminal the result lines

@@ -1,8 +1,10 @@
+using GameFramework;
+using System.Globalization;
 using System.Net;
 using System.Text;
 using GameFramework.Imaging;
 
-namespace GameFramework.Exercises;
+namespace GameApplication.Grading;
 
 /// <summary>
 /// The instructor's page for a <c>check</c> run: a summary table, then per exercise the prompt (book section
@@ -36,7 +38,7 @@ public static class CheckReport
                 """);
         int passed = results.Count(r => r.Passed);
         html.Append($"<h1>{Encode(title)}</h1><p>{passed} of {results.Count} exercise(s) pass. ")
-            .Append($"A frame passes when at most {ImageDiff.DefaultMaxFraction:P1} of its pixels differ by more than {ImageDiff.DefaultChannelTolerance} in a channel; ")
+            .Append($"A frame passes when at most {(ImageDiff.DefaultMaxFraction * 100).ToString("0.0", CultureInfo.InvariantCulture)}% of its pixels differ by more than {ImageDiff.DefaultChannelTolerance} in a channel; ")
             .Append("in the diff, magenta marks the pixels that differ, grey is the reference dimmed.</p>");
 
         html.Append("<table class=summary><tr><th>exercise</th><th>section</th><th>student</th><th>result</th><th>matching</th><th>worst delta</th><th>reason</th></tr>");
@@ -46,8 +48,8 @@ public static class CheckReport
             html.Append($"<tr><td><a href=\"#{Encode(r.Exercise.Id)}\">{Encode(r.Exercise.Id)}</a></td>")
                 .Append($"<td>{Encode(r.Exercise.Section)} {Encode(r.Exercise.SectionTitle)}</td><td>{Encode(r.StudentName.Split('.')[^1])}</td>")
                 .Append($"<td class={verdict}>{verdict}</td>")
-                .Append($"<td>{(r.Failure == null ? r.MatchingFraction.ToString("P3") : "–")}</td>")
-                .Append($"<td>{(r.Failure == null ? r.WorstDelta.ToString() : "–")}</td>")
+                .Append($"<td>{(r.Failure == null ? ExerciseResult.Percent(r.MatchingFraction) : "–")}</td>")
+                .Append($"<td>{(r.Failure == null ? r.WorstDelta.ToString(CultureInfo.InvariantCulture) : "–")}</td>")
                 .Append($"<td class=reason>{Encode(r.Failure ?? "")}</td></tr>");
         }
         html.Append("</table>");
@@ -93,8 +95,8 @@ public static class CheckReport
         var csv = new StringBuilder("exercise,section,student,result,matching,worst_delta,reason\n");
         foreach (var r in results)
             csv.Append(string.Join(',', Field(r.Exercise.Id), Field(r.Exercise.Section), Field(r.StudentName), r.Passed ? "PASS" : "FAIL",
-                r.Failure == null ? r.MatchingFraction.ToString("0.000000", System.Globalization.CultureInfo.InvariantCulture) : "",
-                r.Failure == null ? r.WorstDelta.ToString(System.Globalization.CultureInfo.InvariantCulture) : "", Field(r.Failure ?? ""))).Append('\n');
+                r.Failure == null ? r.MatchingFraction.ToString("0.000000", CultureInfo.InvariantCulture) : "",
+                r.Failure == null ? r.WorstDelta.ToString(CultureInfo.InvariantCulture) : "", Field(r.Failure ?? ""))).Append('\n');
         return csv.ToString();
     }
 

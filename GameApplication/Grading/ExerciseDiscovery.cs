@@ -1,7 +1,9 @@
+using GameFramework;
+using GameFramework.Exercises;
 using System.Reflection;
 using System.Runtime.Loader;
 
-namespace GameFramework.Exercises;
+namespace GameApplication.Grading;
 
 /// <summary>A student's implementation of one exercise: a way to make it, or why there is none.</summary>
 public sealed record ExerciseImplementation(string Id, string Name, Func<Game>? Create, string? Problem);

@@ -1,7 +1,9 @@
+using System.Globalization;
+using GameFramework;
 using GameFramework.Hosting;
 using GameFramework.Imaging;
 
-namespace GameFramework.Exercises;
+namespace GameApplication.Grading;
 
 /// <summary>One golden frame of an exercise: the student's render (none when it failed), the reference's, their diff.</summary>
 public sealed record FrameComparison(int Frame, RgbaImage? Student, RgbaImage? Reference, DiffResult? Diff);
@@ -21,6 +23,9 @@ public sealed record ExerciseResult(SceneInfo Exercise, string StudentName, bool
         }
     }
 
+    /// <summary>"98.750%": three decimals, a point whatever the machine's locale.</summary>
+    public static string Percent(double fraction) => (fraction * 100).ToString("0.000", CultureInfo.InvariantCulture) + "%";
+
     /// <summary>The largest channel difference over all frames (255 when nothing was compared).</summary>
     public int WorstDelta => Failure != null || Frames.All(f => f.Diff == null) ? 255 : Frames.Where(f => f.Diff != null).Max(f => f.Diff!.WorstDelta);
 
@@ -31,7 +36,7 @@ public sealed record ExerciseResult(SceneInfo Exercise, string StudentName, bool
         var worst = Frames.Where(f => f.Diff != null).MaxBy(f => f.Diff!.WorstDelta)!;
         string where = worst.Diff!.WorstDelta == 0 ? "" : $" at ({worst.Diff.WorstX},{worst.Diff.WorstY}) in frame {worst.Frame}";
         string sizes = Frames.Select(f => f.Diff!.SizeMismatch).FirstOrDefault(s => s != null) is { } mismatch ? $"; {mismatch}" : "";
-        return $"{MatchingFraction:P3} matching, worst delta {WorstDelta}{where}{sizes}";
+        return $"{Percent(MatchingFraction)} matching, worst delta {WorstDelta}{where}{sizes}";
     }
 }
 
@@ -51,19 +56,25 @@ public static class ExerciseChecker
     {
         var frames = exercise.GoldenFrames.Distinct().Order().ToArray();
         var reference = RenderOnOwnThread(exercise.Create, frames, exercise.Script, timeout);
+        if (reference.Failure != null || student.Create == null)
+            return Judge(exercise, student.Name, reference, new(null, student.Problem), channelTolerance, maxFraction);
+        return Judge(exercise, student.Name, reference, RenderOnOwnThread(student.Create, frames, exercise.Script, timeout), channelTolerance, maxFraction);
+    }
+
+    /// <summary>The verdict on a student's frames held against the reference's (both rendered at the exercise's golden frames).</summary>
+    public static ExerciseResult Judge(SceneInfo exercise, string studentName, RenderOutcome reference, RenderOutcome student,
+        int channelTolerance = ImageDiff.DefaultChannelTolerance, double maxFraction = ImageDiff.DefaultMaxFraction)
+    {
+        var frames = exercise.GoldenFrames.Distinct().Order().ToArray();
         if (reference.Failure != null)
-            return new(exercise, student.Name, false, $"the reference scene itself failed: {reference.Failure}", []);
-        if (student.Create == null)
-            return new(exercise, student.Name, false, student.Problem, Frames(frames, reference.Images, null));
+            return new(exercise, studentName, false, $"the reference scene itself failed: {reference.Failure}", []);
+        if (student.Failure != null || student.Images == null)
+            return new(exercise, studentName, false, student.Failure ?? "no frames", Frames(frames, reference.Images, null));
 
-        var rendered = RenderOnOwnThread(student.Create, frames, exercise.Script, timeout);
-        if (rendered.Failure != null)
-            return new(exercise, student.Name, false, rendered.Failure, Frames(frames, reference.Images, null));
-
-        var compared = Frames(frames, reference.Images, rendered.Images)
+        var compared = Frames(frames, reference.Images, student.Images)
             .Select(f => f with { Diff = ImageDiff.Compare(f.Reference!, f.Student!, channelTolerance) }).ToList();
         bool passed = compared.All(f => ImageDiff.Passes(f.Diff!, maxFraction));
-        return new(exercise, student.Name, passed, null, compared);
+        return new(exercise, studentName, passed, null, compared);
     }
 
     static List<FrameComparison> Frames(int[] frames, IReadOnlyList<(int Frame, RgbaImage Image)>? reference, IReadOnlyList<(int Frame, RgbaImage Image)>? student) =>
@@ -78,7 +89,7 @@ public static class ExerciseChecker
     /// makes its own) and waits at most <paramref name="timeout"/>. A thread that does not finish is left
     /// behind; being a background thread, it does not keep the process alive.
     /// </summary>
-    /// <exception cref="EnvironmentError">The machine cannot render at all (no libOSMesa): no exercise can be checked.</exception>
+    /// <exception cref="DllNotFoundException">The machine cannot render at all (no libOSMesa): no exercise can be checked.</exception>
     public static RenderOutcome RenderOnOwnThread(Func<Game> create, int[] frames, InputScript? script, TimeSpan timeout)
     {
         IReadOnlyList<(int, RgbaImage)>? images = null;
@@ -91,7 +102,8 @@ public static class ExerciseChecker
         thread.Start();
         if (!thread.Join(timeout))
             return new(null, $"timed out: no result after {timeout.TotalSeconds:0.###} s (a loop that never ends in Initialize, Update or Render?)");
-        if (error is EnvironmentError) throw error;
+        // No libOSMesa or no context: the machine cannot render at all, so no exercise can be checked.
+        if (error is DllNotFoundException or EntryPointNotFoundException or OffscreenUnavailableException) throw error;
         if (error is System.Reflection.TargetInvocationException { InnerException: { } inner }) error = inner;
         return error == null ? new(images, null) : new(null, Explain(error));
     }
