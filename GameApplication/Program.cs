@@ -77,6 +77,7 @@ public static class Program
         info.SetAction(_ => Info());
         root.Subcommands.Add(info);
         root.Subcommands.Add(Cli.CheckCommand.Build());
+        root.Subcommands.Add(Grading.CheckWorker.Build());
         root.Subcommands.Add(Cli.GalleryCommand.Build());
         root.Subcommands.Add(Cli.DocsCommand.Build());
         root.Subcommands.Add(Cli.ObjInfoCommand.Create());

@@ -1,18 +1,21 @@
 using System.CommandLine;
 using System.Reflection;
-using GameFramework;
 using GameApplication.Grading;
+using GameFramework;
 
 namespace GameApplication.Cli;
 
 /// <summary>
-/// <c>check &lt;exercise-id&gt;… | --all [--assembly PATH | --reference] [--out DIR] [--timeout S]</c>: renders each
-/// student implementation at the reference's golden frames, compares with the reference, prints PASS/FAIL
-/// per exercise, writes an HTML report, and exits 1 when any fails.
+/// <c>check &lt;exercise-id&gt;… | --all [--assembly PATH | --reference] [--out DIR] [--timeout S] [--memory MB]</c>:
+/// renders each student implementation at the reference's golden frames in a process of its own, compares with the
+/// reference, prints PASS/FAIL per exercise, writes an HTML report and a CSV, and exits 1 when any fails.
 /// </summary>
 public static class CheckCommand
 {
     public const string DefaultOut = "check-report";
+
+    /// <summary>What a student's exercise runs in when nobody says otherwise (measured: see docs/exercises.md).</summary>
+    public const Isolation DefaultIsolation = Isolation.PerExercise;
 
     public static Command Build()
     {
@@ -20,11 +23,16 @@ public static class CheckCommand
         var all = new Option<bool>("--all") { Description = "Check every exercise of the catalogue." };
         var assembly = new Option<string?>("--assembly") { Description = "The student's built .dll with [Exercise(\"<id>\")] Game classes; default: the in-tree starters of GameApplication/Exercises." };
         var reference = new Option<bool>("--reference") { Description = "Check the reference solutions against themselves (every one must pass)." };
-        var outDir = new Option<string>("--out") { Description = "Folder for the HTML report (index.html and the PNGs).", DefaultValueFactory = _ => DefaultOut };
-        var timeout = new Option<double>("--timeout") { Description = "Seconds a scene may take for all its frames before it counts as hanging.", DefaultValueFactory = _ => ExerciseChecker.DefaultTimeout.TotalSeconds };
-        var command = new Command("check", "Check exercises: render the student's scene offscreen at the reference's golden frames and compare.")
-            { ids, all, assembly, reference, outDir, timeout };
-        command.SetAction(r => Run(r.GetValue(ids) ?? [], r.GetValue(all), r.GetValue(assembly), r.GetValue(reference), r.GetValue(outDir)!, r.GetValue(timeout)));
+        var outDir = new Option<string>("--out") { Description = "Folder for the HTML report (index.html, summary.csv and the PNGs); an earlier report in it is replaced.", DefaultValueFactory = _ => DefaultOut };
+        var timeout = OptionValues.Seconds("--timeout", "Time one exercise may take for all its frames before its process is killed",
+            IsolationLimits.MinTimeoutSeconds, IsolationLimits.MaxTimeoutSeconds, IsolationLimits.DefaultTimeout.TotalSeconds);
+        var memory = OptionValues.Int("--memory", "Megabytes of managed heap a student's process may use (the whole process: twice that)",
+            IsolationLimits.MinMemoryMegabytes, IsolationLimits.MaxMemoryMegabytes, IsolationLimits.DefaultMemoryMegabytes);
+        var isolation = new Option<Isolation>("--isolation") { Hidden = true, DefaultValueFactory = _ => DefaultIsolation };
+        var command = new Command("check", "Check exercises: render the student's scene offscreen, in a process of its own, at the reference's golden frames and compare.")
+            { ids, all, assembly, reference, outDir, timeout, memory, isolation };
+        command.SetAction(r => Run(r.GetValue(ids) ?? [], r.GetValue(all), r.GetValue(assembly), r.GetValue(reference), r.GetValue(outDir)!,
+            new IsolationLimits(TimeSpan.FromSeconds(r.GetValue(timeout)), r.GetValue(memory)), r.GetValue(isolation), r.InvocationConfiguration.Output, r.InvocationConfiguration.Error));
         return command;
     }
 
@@ -34,42 +42,62 @@ public static class CheckCommand
     /// <summary>The in-tree starters: GameApplication's own [Exercise] classes.</summary>
     public static Assembly StarterAssembly => typeof(CheckCommand).Assembly;
 
-    public static int Run(string[] ids, bool all, string? assemblyPath, bool reference, string outDir, double timeoutSeconds)
+    public static int Run(string[] ids, bool all, string? assemblyPath, bool reference, string outDir, IsolationLimits limits,
+        Isolation isolation, TextWriter stdout, TextWriter stderr)
     {
         if (all == ids.Length > 0) throw new UserError("give exercise ids or --all (not both, not neither)");
         if (reference && assemblyPath != null) throw new UserError("--reference checks the reference solutions; it does not take --assembly");
-        if (!(timeoutSeconds > 0)) throw new UserError($"--timeout {timeoutSeconds} must be a positive number of seconds");
-        var assembly = assemblyPath != null ? ExerciseDiscovery.LoadAssembly(assemblyPath) : StarterAssembly;
         var exercises = all ? Exercises : ids.Distinct().Select(FindExercise).ToList();
         if (exercises.Count == 0) throw new UserError("the catalogue has no exercises yet");
-
-        var discovery = new ExerciseDiscovery(assembly);
-        if (assemblyPath != null)
-            foreach (var stray in discovery.Ids.Where(id => !Exercises.Any(e => e.Id == id)).Order())
-                Console.Error.WriteLine($"warning: {assemblyPath} marks a class [Exercise(\"{stray}\")], but there is no such exercise (see `list`)");
+        if (assemblyPath != null) ExerciseDiscovery.CheckStudentAssembly(assemblyPath);
+        CheckReport.Prepare(OptionValues.CheckOutput("--out", outDir, isFolder: true));
 
         string who = reference ? "the reference solutions" : assemblyPath != null ? Path.GetFileName(assemblyPath) : "the in-tree starters";
-        var timeout = TimeSpan.FromSeconds(timeoutSeconds);
         var results = new List<ExerciseResult>();
+        var strays = new List<string>();
         int idWidth = exercises.Max(e => e.Id.Length);
-        using (var progress = new Progress("check", exercises.Count))
+        // The references are ours: they render here, one after the other, while the student's processes run.
+        var references = new References(exercises, limits.Timeout);
+        using (var progress = new Progress("check", exercises.Count, stdout))
         {
-            foreach (var exercise in exercises)
+            void Done(SceneInfo exercise, string student, ExerciseChecker.RenderOutcome outcome)
             {
-                progress.Working(exercise.Id);
-                var student = reference
-                    ? new ExerciseImplementation(exercise.Id, $"reference ({exercise.Id})", exercise.Create, null)
-                    : discovery.Find(exercise.Id);
-                var result = ExerciseChecker.Check(exercise, student, timeout);
+                var result = ExerciseChecker.Judge(exercise, student, references.Of(exercise), outcome);
                 results.Add(result);
                 progress.Step(FormatLine(result, idWidth));
             }
+            if (reference)
+            {
+                foreach (var exercise in exercises)
+                {
+                    progress.Working(exercise.Id);
+                    var frames = exercise.GoldenFrames.Distinct().Order().ToArray();
+                    Done(exercise, $"reference ({exercise.Id})", ExerciseChecker.RenderOnOwnThread(exercise.Create, frames, exercise.Script, limits.Timeout));
+                }
+            }
+            else
+            {
+                var students = new StudentProcesses(assemblyPath, limits, isolation);
+                progress.Working(exercises[0].Id);
+                students.Run([.. exercises.Select(e => e.Id)], outcome =>
+                {
+                    var exercise = exercises.First(e => e.Id == outcome.Id);
+                    Done(exercise, outcome.StudentName.Length > 0 ? outcome.StudentName : StudentLabel(assemblyPath), outcome.Render);
+                    if (results.Count < exercises.Count) progress.Working(exercises[results.Count].Id);
+                });
+                if (assemblyPath != null)
+                    strays.AddRange(students.MarkedIds.Where(id => !Exercises.Any(e => e.Id == id)).Order(StringComparer.Ordinal));
+            }
         }
+        foreach (var stray in strays)
+            stderr.WriteLine($"warning: {assemblyPath} marks a class [Exercise(\"{stray}\")], but there is no such exercise (see `list`)");
         string page = CheckReport.Write(outDir, $"Exercise check: {who}", results);
         int passed = results.Count(r => r.Passed);
-        Console.WriteLine($"{passed} of {results.Count} passed ({who}); report: {page}");
-        return passed == results.Count ? 0 : 1;
+        stdout.WriteLine($"{passed} of {results.Count} passed ({who}); report: {page}");
+        return passed == results.Count ? ExitCodes.Success : ExitCodes.Failure;
     }
+
+    static string StudentLabel(string? assemblyPath) => assemblyPath != null ? Path.GetFileNameWithoutExtension(assemblyPath) : "GameApplication";
 
     public static string FormatLine(ExerciseResult r, int idWidth = 0) => $"{(r.Passed ? "PASS" : "FAIL")}  {r.Exercise.Id.PadRight(idWidth)}  {r.Describe()}";
 
@@ -80,5 +108,26 @@ public static class CheckCommand
         if (!scene.IsExercise)
             throw new UserError($"'{id}' is a demo, not an exercise; exercises: {(Exercises.Count == 0 ? "none yet" : string.Join(", ", Exercises.Select(e => e.Id)))}");
         return scene;
+    }
+
+    /// <summary>The reference renders, made in order on a thread of their own, ahead of the students' results that need them.</summary>
+    sealed class References
+    {
+        readonly Dictionary<string, Task<ExerciseChecker.RenderOutcome>> renders = [];
+
+        public References(IReadOnlyList<SceneInfo> exercises, TimeSpan timeout)
+        {
+            Task<ExerciseChecker.RenderOutcome>? previous = null;
+            foreach (var exercise in exercises)
+            {
+                var frames = exercise.GoldenFrames.Distinct().Order().ToArray();
+                var after = previous ?? Task.FromResult<ExerciseChecker.RenderOutcome>(new(null, null));
+                previous = renders[exercise.Id] = after.ContinueWith(
+                    _ => ExerciseChecker.RenderOnOwnThread(exercise.Create, frames, exercise.Script, timeout),
+                    CancellationToken.None, TaskContinuationOptions.LongRunning, TaskScheduler.Default);
+            }
+        }
+
+        public ExerciseChecker.RenderOutcome Of(SceneInfo exercise) => renders[exercise.Id].GetAwaiter().GetResult();
     }
 }

@@ -35,23 +35,24 @@ public static class GalleryCommand
         var outDir = new Option<string>("--out") { Description = "Folder for index.html and the frames.", DefaultValueFactory = _ => DefaultOut };
         var docs = new Option<string>("--docs") { Description = "Folder of the chapter pages (<chapter>.md) the cards link to.", DefaultValueFactory = _ => DefaultDocs };
         var command = new Command("gallery", "Render every scene and write an HTML contact sheet grouped by book chapter and section.") { outDir, docs };
-        command.SetAction(r => Run(r.GetValue(outDir)!, r.GetValue(docs)!));
+        command.SetAction(r => Run(r.GetValue(outDir)!, r.GetValue(docs)!, SceneCatalog.All, r.InvocationConfiguration.Output, r.InvocationConfiguration.Error));
         return command;
     }
 
     public sealed record Card(SceneInfo Scene, IReadOnlyList<int> Frames, string? Failure);
 
-    public static int Run(string outDir, string docsDir)
+    public static int Run(string outDir, string docsDir, IReadOnlyList<SceneInfo> scenes, TextWriter stdout, TextWriter stderr)
     {
+        OptionValues.CheckOutput("--out", outDir, isFolder: true);
         var cards = new List<Card>();
-        using (var progress = new Progress("gallery", SceneCatalog.All.Count))
+        using (var progress = new Progress("gallery", scenes.Count, stdout))
         {
-            foreach (var scene in SceneCatalog.All)
+            foreach (var scene in scenes)
             {
                 progress.Working(scene.Id);
                 var frames = scene.GoldenFrames.Distinct().Order().ToArray();
                 // Scenes of the catalogue are ours, but one broken scene must not cost the whole sheet.
-                var outcome = ExerciseChecker.RenderOnOwnThread(scene.Create, frames, scene.Script, ExerciseChecker.DefaultTimeout);
+                var outcome = ExerciseChecker.RenderOnOwnThread(scene.Create, frames, scene.Script, IsolationLimits.DefaultTimeout);
                 foreach (var (frame, image) in outcome.Images ?? [])
                     Png.Write(Path.Combine(outDir, scene.Id, $"frame-{frame}.png"), image);
                 cards.Add(new Card(scene, frames, outcome.Failure));
@@ -63,16 +64,15 @@ public static class GalleryCommand
         string page = Path.Combine(outDir, "index.html");
         try
         {
-            Directory.CreateDirectory(outDir);
-            File.WriteAllText(page, Html(cards, outDir, docsDir));
+            AtomicFile.WriteAllText(page, Html(cards, outDir, docsDir));
         }
         catch (Exception e) when (e is IOException or UnauthorizedAccessException)
         {
             throw new UserError($"{page}: cannot write the gallery ({e.Message})");
         }
-        Console.WriteLine($"{cards.Count} scenes; open {page}");
+        stdout.WriteLine($"{cards.Count} scenes; open {page}");
         int failed = cards.Count(c => c.Failure != null);
-        if (failed > 0) Console.Error.WriteLine($"{failed} scene(s) failed to render; their cards say why");
+        if (failed > 0) stderr.WriteLine($"{failed} scene(s) failed to render; their cards say why");
         return failed == 0 ? 0 : 1;
     }
 

@@ -77,9 +77,8 @@ public static class CheckReport
         string page = Path.Combine(folder, "index.html");
         try
         {
-            Directory.CreateDirectory(folder);
-            File.WriteAllText(page, html.ToString());
-            File.WriteAllText(Path.Combine(folder, "summary.csv"), Csv(results));
+            AtomicFile.WriteAllText(Path.Combine(folder, "summary.csv"), Csv(results));
+            AtomicFile.WriteAllText(page, html.ToString());
         }
         catch (Exception e) when (e is IOException or UnauthorizedAccessException)
         {
@@ -87,6 +86,34 @@ public static class CheckReport
         }
         return page;
     }
+
+    /// <summary>
+    /// Readies <paramref name="folder"/> for a new report: the files an earlier report wrote there (index.html,
+    /// summary.csv, the frames in one folder per exercise) are deleted, so no PNG of the previous student is
+    /// left beside the new one. Nothing else in the folder is touched.
+    /// </summary>
+    /// <exception cref="UserError">The earlier report cannot be deleted.</exception>
+    public static void Prepare(string folder)
+    {
+        try
+        {
+            foreach (var name in new[] { "index.html", "summary.csv" })
+                File.Delete(Path.Combine(folder, name));
+            if (!Directory.Exists(folder)) return;
+            foreach (var sub in Directory.GetDirectories(folder))
+            {
+                foreach (var frame in Directory.GetFiles(sub, "frame-*.png").Where(IsReportFrame)) File.Delete(frame);
+                if (!Directory.EnumerateFileSystemEntries(sub).Any()) Directory.Delete(sub);
+            }
+        }
+        catch (Exception e) when (e is IOException or UnauthorizedAccessException)
+        {
+            throw new UserError($"{folder}: cannot clear the earlier report ({e.Message})");
+        }
+    }
+
+    static bool IsReportFrame(string path) =>
+        Path.GetFileName(path).Split('.') is [var frame, "student" or "reference" or "diff", "png"] && frame.StartsWith("frame-", StringComparison.Ordinal);
 
     /// <summary>One row per exercise, for marking many students in a spreadsheet.</summary>
     public static string Csv(IReadOnlyList<ExerciseResult> results)

@@ -1,4 +1,7 @@
+using System.Diagnostics;
 using System.Globalization;
+using System.Reflection;
+using GameApplication.Cli;
 using GameFramework;
 using GameFramework.Hosting;
 using GameFramework.Imaging;
@@ -41,25 +44,14 @@ public sealed record ExerciseResult(SceneInfo Exercise, string StudentName, bool
 }
 
 /// <summary>
-/// Renders a student's implementation of an exercise offscreen at the reference scene's golden frames, with
-/// the reference's input script, and compares it with a fresh render of the reference (never with files on
-/// disk, which may be stale). Each render runs on its own thread with its own OSMesa context, so a scene that
-/// hangs is abandoned after a time limit and the next exercise still runs.
+/// Judges a student's frames of an exercise against a fresh render of the reference at the same golden frames,
+/// with the reference's input script (never against files on disk, which may be stale). The student's frames come
+/// from a process of their own (<see cref="StudentProcesses"/>); the reference, our own code, renders here on a
+/// thread of its own with its own OSMesa context.
 /// </summary>
 public static class ExerciseChecker
 {
     public const int Width = 800, Height = 600;
-    public static readonly TimeSpan DefaultTimeout = TimeSpan.FromSeconds(60);
-
-    public static ExerciseResult Check(SceneInfo exercise, ExerciseImplementation student, TimeSpan timeout,
-        int channelTolerance = ImageDiff.DefaultChannelTolerance, double maxFraction = ImageDiff.DefaultMaxFraction)
-    {
-        var frames = exercise.GoldenFrames.Distinct().Order().ToArray();
-        var reference = RenderOnOwnThread(exercise.Create, frames, exercise.Script, timeout);
-        if (reference.Failure != null || student.Create == null)
-            return Judge(exercise, student.Name, reference, new(null, student.Problem), channelTolerance, maxFraction);
-        return Judge(exercise, student.Name, reference, RenderOnOwnThread(student.Create, frames, exercise.Script, timeout), channelTolerance, maxFraction);
-    }
 
     /// <summary>The verdict on a student's frames held against the reference's (both rendered at the exercise's golden frames).</summary>
     public static ExerciseResult Judge(SceneInfo exercise, string studentName, RenderOutcome reference, RenderOutcome student,
@@ -85,9 +77,10 @@ public static class ExerciseChecker
     public sealed record RenderOutcome(IReadOnlyList<(int Frame, RgbaImage Image)>? Images, string? Failure);
 
     /// <summary>
-    /// Renders on a new background thread (an OSMesa context is current on one thread only, so the thread
-    /// makes its own) and waits at most <paramref name="timeout"/>. A thread that does not finish is left
-    /// behind; being a background thread, it does not keep the process alive.
+    /// Renders one of our own scenes (a reference, a gallery card) on a new background thread (an OSMesa context is
+    /// current on one thread only, so the thread makes its own) and waits at most <paramref name="timeout"/>. A
+    /// thread that does not finish is left behind; being a background thread, it does not keep the process alive.
+    /// A student's code never runs here: it could not be stopped (see <see cref="StudentProcesses"/>).
     /// </summary>
     /// <exception cref="DllNotFoundException">The machine cannot render at all (no libOSMesa): no exercise can be checked.</exception>
     public static RenderOutcome RenderOnOwnThread(Func<Game> create, int[] frames, InputScript? script, TimeSpan timeout)
@@ -98,19 +91,47 @@ public static class ExerciseChecker
         {
             try { images = OffscreenHost.Render(create, frames, Width, Height, script); }
             catch (Exception e) { error = e; } // handed to the checking thread below
-        }) { IsBackground = true, Name = "exercise render" };
+        }) { IsBackground = true, Name = "scene render" };
         thread.Start();
         if (!thread.Join(timeout))
-            return new(null, $"timed out: no result after {timeout.TotalSeconds:0.###} s (a loop that never ends in Initialize, Update or Render?)");
+            return new(null, $"timed out: no result after {timeout.TotalSeconds.ToString("0.###", CultureInfo.InvariantCulture)} s (a loop that never ends in Initialize, Update or Render?)");
         // No libOSMesa or no context: the machine cannot render at all, so no exercise can be checked.
         if (error is DllNotFoundException or EntryPointNotFoundException or OffscreenUnavailableException) throw error;
-        if (error is System.Reflection.TargetInvocationException { InnerException: { } inner }) error = inner;
-        return error == null ? new(images, null) : new(null, Explain(error));
+        return error == null ? new(images, null) : new(null, Explain(error, null));
     }
 
-    static string Explain(Exception e) => e switch
+    /// <summary>
+    /// "threw InvalidOperationException: message (in MyScene.Update, MyScene.cs:12)": the exception a scene threw,
+    /// located at the first frame of <paramref name="code"/> (the student's assembly) rather than at the runtime
+    /// helper that raised it; without <paramref name="code"/>, at the first frame outside the runtime and the framework.
+    /// </summary>
+    public static string Explain(Exception e, Assembly? code)
     {
-        GLErrorException => e.Message,
-        _ => $"threw {e.GetType().Name}: {e.Message}" + (e.TargetSite is { } site ? $" (in {site.DeclaringType?.Name}.{site.Name})" : ""),
-    };
+        while (e is TargetInvocationException or TypeInitializationException && e.InnerException != null) e = e.InnerException;
+        if (e is GLErrorException) return ExitCodes.OneLine(e.Message);
+        string located = Locate(e, code) is { } where ? $" (in {where})" : "";
+        if (e is OutOfMemoryException)
+            return $"ran out of memory: threw OutOfMemoryException{located} (allocating without end?)";
+        return $"threw {e.GetType().Name}: {ExitCodes.OneLine(e.Message)}{located}";
+    }
+
+    static string? Locate(Exception e, Assembly? code)
+    {
+        foreach (var frame in new StackTrace(e, fNeedFileInfo: true).GetFrames())
+        {
+            if (frame.GetMethod() is not { DeclaringType: { } type } method) continue;
+            bool ours = code != null ? type.Assembly == code : !IsFramework(type.Assembly);
+            if (!ours) continue;
+            // A lambda or local function lives in a compiler-made nested class: name the class it was written in.
+            var declared = type;
+            while (declared.DeclaringType != null && declared.Name.StartsWith('<')) declared = declared.DeclaringType;
+            string file = frame.GetFileName() is { Length: > 0 } name ? $", {Path.GetFileName(name)}:{frame.GetFileLineNumber().ToString(CultureInfo.InvariantCulture)}" : "";
+            return $"{declared.Name}.{method.Name}{file}";
+        }
+        return e.TargetSite is { } site ? $"{site.DeclaringType?.Name}.{site.Name}" : null;
+    }
+
+    static bool IsFramework(Assembly assembly) =>
+        assembly.GetName().Name is { } name && (name.StartsWith("System", StringComparison.Ordinal) || name.StartsWith("Microsoft", StringComparison.Ordinal)
+            || name is "mscorlib" or "netstandard" or "OpenTK" || assembly == typeof(Game).Assembly);
 }

@@ -60,14 +60,15 @@ public sealed class ExerciseDiscovery
         return new(id, name, () => (Game)constructor.Invoke(null), null);
     }
 
-    static readonly HashSet<string> ResolveFolders = [];
+    /// <summary>Assemblies of the companion and its libraries: a student's assembly must have a name of its own.</summary>
+    static readonly string[] OurAssemblies = ["GameApplication", "GameFramework", "Math_Implementation", "OpenTK", "StbImageSharp", "StbImageWriteSharp", "System.CommandLine"];
 
     /// <summary>
-    /// Loads a student's assembly into the default load context, so that its references to GameFramework
-    /// (and OpenTK) bind to the copies already running and its Game subclasses are our Game.
+    /// What the checker can tell about a student's assembly without running any of its code: the file exists, is a
+    /// .NET assembly (its metadata only is read), and is not one of the companion's own.
     /// </summary>
-    /// <exception cref="UserError">The file is missing or is not a .NET assembly; the message names it.</exception>
-    public static Assembly LoadAssembly(string path)
+    /// <exception cref="UserError">The file is missing, not a .NET assembly, or one of ours; the message names it.</exception>
+    public static AssemblyName CheckStudentAssembly(string path)
     {
         string full = Path.GetFullPath(path);
         if (!File.Exists(full)) throw new UserError($"{path}: no such file (--assembly wants the student's built .dll)");
@@ -77,7 +78,24 @@ public sealed class ExerciseDiscovery
         {
             throw new UserError($"{path}: not a .NET assembly ({e.Message})");
         }
+        if (OurAssemblies.Contains(name.Name, StringComparer.OrdinalIgnoreCase))
+            throw new UserError(name.Name == "GameApplication"
+                ? $"{path}: is GameApplication, the checker itself; check filled-in starters without --assembly, in the student's copy of the repository"
+                : $"{path}: is {name.Name}, part of the companion; a student's assembly needs a name of its own");
+        return name;
+    }
 
+    static readonly HashSet<string> ResolveFolders = [];
+
+    /// <summary>
+    /// Loads a student's assembly into the default load context, so that its references to GameFramework
+    /// (and OpenTK) bind to the copies already running and its Game subclasses are our Game.
+    /// </summary>
+    /// <exception cref="UserError">The file is missing, is not a .NET assembly or is one of ours; the message names it.</exception>
+    public static Assembly LoadAssembly(string path)
+    {
+        string full = Path.GetFullPath(path);
+        var name = CheckStudentAssembly(path);
         var loaded = AssemblyLoadContext.Default.Assemblies.FirstOrDefault(a => a.GetName().Name == name.Name);
         if (loaded != null)
         {

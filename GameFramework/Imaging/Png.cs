@@ -45,19 +45,11 @@ public static class Png
         return stream.ToArray();
     }
 
-    /// <summary>Writes <paramref name="image"/> as PNG, creating the folder.</summary>
+    /// <summary>Writes <paramref name="image"/> as PNG, creating the folder; under a temporary name first, so an
+    /// interrupted write never leaves a truncated PNG under the real name.</summary>
     /// <exception cref="IOException">The path cannot be written; the message names it.</exception>
     public static void Write(string path, RgbaImage image)
     {
-        try
-        {
-            var folder = Path.GetDirectoryName(Path.GetFullPath(path));
-            if (!string.IsNullOrEmpty(folder)) Directory.CreateDirectory(folder);
-            File.WriteAllBytes(path, Encode(image));
-        }
-        catch (Exception e) when (e is IOException or UnauthorizedAccessException)
-        {
-            throw new IOException($"{path}: cannot write image ({e.Message})");
-        }
+        AtomicFile.Write(path, Encode(image));
     }
 }

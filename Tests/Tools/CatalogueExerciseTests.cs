@@ -1,3 +1,4 @@
+using GameFramework;
 using GameApplication;
 using GameApplication.Cli;
 using GameApplication.Grading;
@@ -25,17 +26,23 @@ public class CatalogueExerciseTests
         });
     }
 
+    /// <summary>
+    /// Every untouched starter renders without error and fails against its reference: a starter that passed would tell
+    /// a student the work is done. (The starters are the companion's own code, so they render here; a student's
+    /// code runs in a process of its own, IsolationTests.)
+    /// </summary>
     [TestCaseSource(nameof(Exercises))]
-    public void TheReferencePassesAndTheUntouchedStarterFails(string id)
+    public void TheUntouchedStarterFails(string id)
     {
         var exercise = SceneCatalog.Find(id);
-        var reference = ExerciseChecker.Check(exercise, new(id, "reference", exercise.Create, null), ExerciseChecker.DefaultTimeout);
-        Assert.That(reference.Passed, Is.True, $"reference against itself: {reference.Describe()}");
-        var starter = ExerciseChecker.Check(exercise, Starters.Find(id), ExerciseChecker.DefaultTimeout);
+        var frames = exercise.GoldenFrames.Distinct().Order().ToArray();
+        var starter = Starters.Find(id);
+        ExerciseChecker.RenderOutcome Render(Func<Game> create) => ExerciseChecker.RenderOnOwnThread(create, frames, exercise.Script, IsolationLimits.DefaultTimeout);
+        var result = ExerciseChecker.Judge(exercise, starter.Name, Render(exercise.Create), Render(starter.Create!));
         Assert.Multiple(() =>
         {
-            Assert.That(starter.Passed, Is.False, "an untouched starter must not pass: it would tell a student the work is done");
-            Assert.That(starter.Failure, Is.Null, "the starter compiles, runs and draws without a GL error");
+            Assert.That(result.Passed, Is.False, "an untouched starter must not pass: it would tell a student the work is done");
+            Assert.That(result.Failure, Is.Null, "the starter compiles, runs and draws without a GL error");
         });
     }
 }

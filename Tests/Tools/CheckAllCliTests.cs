@@ -1,12 +1,15 @@
 using GameApplication;
 using GameApplication.Cli;
 using GameApplication.Grading;
-using GameFramework.Exercises;
 using Tests.Support;
 
 namespace Tests.Tools;
 
-/// <summary>The "done when": <c>check --all</c> fails every in-tree starter and passes every reference.</summary>
+/// <summary>
+/// The check and gallery commands end to end. They run in this process (the students' code still runs in processes
+/// of its own); one test runs the real executable, for what only a child process shows: Main's exit code and output
+/// redirected to a file.
+/// </summary>
 public class CheckAllCliTests
 {
     static string Folder(string name)
@@ -16,92 +19,94 @@ public class CheckAllCliTests
         return folder;
     }
 
-    static string[] ResultLines(Cli.Result result) =>
-        result.Stdout.Split('\n').Select(l => l.TrimEnd('\r')).Where(l => l.StartsWith("PASS") || l.StartsWith("FAIL")).ToArray();
+    static string[] ResultLines(string stdout) =>
+        stdout.Split('\n').Select(l => l.TrimEnd('\r')).Where(l => l.StartsWith("PASS") || l.StartsWith("FAIL")).ToArray();
+
+    static (int ExitCode, string Stdout, string Stderr) Check(params string[] args)
+    {
+        var (stdout, stderr) = (new StringWriter(), new StringWriter());
+        int code = Program.Run(["check", .. args], stdout, stderr);
+        return (code, stdout.ToString(), stderr.ToString());
+    }
 
     [Test]
-    public void EveryInTreeStarterFails()
+    public void InTreeStartersFailAsTheRealProgramWithRedirectedOutput()
     {
         string report = Folder("tools-cli-starters");
-        var result = Cli.Run("check", "--all", "--out", report);
-        var lines = ResultLines(result);
+        var result = Cli.Run("check", "polygon-modes", "culling", "--out", report);
+        var lines = ResultLines(result.Stdout);
         Assert.Multiple(() =>
         {
             Assert.That(result.ExitCode, Is.EqualTo(1), result.Stderr);
-            Assert.That(lines, Has.Length.EqualTo(CheckCommand.Exercises.Count), result.Stdout);
-            Assert.That(lines, Has.All.StartWith("FAIL"), result.Stdout);
-            Assert.That(result.Stdout, Does.Contain($"0 of {CheckCommand.Exercises.Count} passed (the in-tree starters)"));
+            Assert.That(lines, Has.Length.EqualTo(2), result.Stdout);
+            Assert.That(lines, Has.All.StartWith("FAIL").And.All.Contain("% matching"), result.Stdout);
+            Assert.That(result.Stdout, Does.Contain("0 of 2 passed (the in-tree starters)"));
             Assert.That(result.Stdout, Does.Not.Contain("\r"), "redirected output has no progress bar");
             Assert.That(File.Exists(Path.Combine(report, "index.html")), Is.True);
+            Assert.That(File.ReadAllLines(Path.Combine(report, "summary.csv")), Has.Length.EqualTo(3));
         });
     }
 
     [Test]
-    public void EveryReferencePassesAgainstItself()
+    public void AStudentAssemblyIsCheckedItsStrayIdsWarnedAndItsMissingExercisesFailed()
     {
-        string report = Folder("tools-cli-references");
-        var result = Cli.Run("check", "--all", "--reference", "--out", report);
-        var lines = ResultLines(result);
-        Assert.Multiple(() =>
-        {
-            Assert.That(result.ExitCode, Is.Zero, result.Stdout + result.Stderr);
-            Assert.That(lines, Has.Length.EqualTo(CheckCommand.Exercises.Count));
-            Assert.That(lines, Has.All.StartWith("PASS").And.All.Contain("100.000"), result.Stdout);
-        });
-        string html = File.ReadAllText(Path.Combine(report, "index.html"));
-        foreach (var exercise in CheckCommand.Exercises)
-        {
-            Assert.That(html, Does.Contain($"id=\"{exercise.Id}\""), exercise.Id);
-            Assert.That(File.Exists(Path.Combine(report, exercise.Id, $"frame-{exercise.GoldenFrames[0]}.reference.png")), Is.True, exercise.Id);
-        }
-    }
-
-    [Test]
-    public void AStudentAssemblyIsLoadedAndItsClassesChecked()
-    {
-        // The test assembly stands in for a student's: it was built against GameFramework and marks one
-        // real exercise (StudentVboCube) and several test-only ids, which the checker warns about.
         string report = Folder("tools-cli-student");
-        string assembly = typeof(CheckAllCliTests).Assembly.Location;
-        var result = Cli.Run("check", StudentVboCube.Id, "polygon-modes", "--assembly", assembly, "--out", report);
-        var lines = ResultLines(result);
+        string assembly = StudentAssemblies.Build("Mixed", StudentAssemblies.MixedSource);
+        var (code, stdout, stderr) = Check("polygon-modes", "vbo-cube", "--assembly", assembly, "--out", report);
+        var lines = ResultLines(stdout);
         Assert.Multiple(() =>
         {
-            Assert.That(result.ExitCode, Is.EqualTo(1), "polygon-modes has no implementation in it");
+            Assert.That(code, Is.EqualTo(1), "vbo-cube has no implementation in it");
             Assert.That(lines, Has.Length.EqualTo(2));
-            Assert.That(lines[0], Does.StartWith($"PASS  {StudentVboCube.Id}"), result.Stdout + result.Stderr);
-            Assert.That(lines[1], Does.StartWith("FAIL  polygon-modes").And.Contain("no class in Tests is marked [Exercise(\"polygon-modes\")]"));
-            Assert.That(result.Stderr, Does.Contain("warning").And.Contain($"[Exercise(\"{ExerciseTestScenes.Id}\")]").And.Contain("no such exercise"));
-            Assert.That(result.Stdout, Does.Contain("(Tests.dll)"));
+            Assert.That(lines[0], Does.StartWith("PASS  polygon-modes"), stdout + stderr);
+            Assert.That(lines[1], Does.StartWith("FAIL  vbo-cube").And.Contain("no class in Mixed is marked [Exercise(\"vbo-cube\")]"));
+            Assert.That(stderr, Does.Contain("warning").And.Contain("[Exercise(\"tools-test-no-such-exercise\")]").And.Contain("no such exercise"));
+            Assert.That(stdout, Does.Contain("(Mixed.dll)"));
         });
-        string html = File.ReadAllText(Path.Combine(report, "index.html"));
-        Assert.That(html, Does.Contain(nameof(StudentVboCube)));
+        Assert.That(File.ReadAllText(Path.Combine(report, "index.html")), Does.Contain("Mixed.Squares"));
     }
 
     [Test]
-    public void TheGalleryShowsEveryScene()
+    public void AReusedReportFolderKeepsNothingOfTheEarlierReport()
     {
+        string report = Folder("tools-cli-reused");
+        string assembly = StudentAssemblies.Build("Mixed", StudentAssemblies.MixedSource);
+        Assert.That(Check("polygon-modes", "--assembly", assembly, "--out", report).ExitCode, Is.Zero);
+        string earlier = Path.Combine(report, "polygon-modes", "frame-0.student.png");
+        Assert.That(File.Exists(earlier), Is.True);
+        File.WriteAllText(Path.Combine(report, "notes.txt"), "the instructor's own file");
+
+        var (code, _, stderr) = Check("culling", "--out", report);
+        Assert.Multiple(() =>
+        {
+            Assert.That(code, Is.EqualTo(1), stderr);
+            Assert.That(File.Exists(earlier), Is.False, "the previous student's frames are gone");
+            Assert.That(Directory.Exists(Path.Combine(report, "polygon-modes")), Is.False);
+            Assert.That(File.Exists(Path.Combine(report, "culling", "frame-30.student.png")), Is.True);
+            Assert.That(File.ReadAllText(Path.Combine(report, "summary.csv")), Does.Not.Contain("polygon-modes"));
+            Assert.That(File.Exists(Path.Combine(report, "notes.txt")), Is.True, "what the report did not write is left alone");
+        });
+    }
+
+    [Test]
+    public void TheGalleryShowsOneSceneOfEachChapterGrouped()
+    {
+        // One scene per chapter: the cards and their grouping are the command's; every scene rendering is the golden tests'.
+        var scenes = SceneCatalog.All.GroupBy(s => s.Chapter).Select(g => g.First()).ToList();
         string gallery = Folder("tools-cli-gallery");
-        var result = Cli.Run("gallery", "--out", gallery);
-        Assert.That(result.ExitCode, Is.Zero, result.Stderr);
+        var (stdout, stderr) = (new StringWriter(), new StringWriter());
+        Assert.That(GalleryCommand.Run(gallery, GalleryCommand.DefaultDocs, scenes, stdout, stderr), Is.Zero, stderr.ToString());
         string html = File.ReadAllText(Path.Combine(gallery, "index.html"));
         Assert.Multiple(() =>
         {
-            foreach (var scene in SceneCatalog.All)
+            foreach (var scene in scenes)
             {
                 Assert.That(html, Does.Contain($"id=\"{scene.Id}\""), scene.Id);
                 foreach (var frame in scene.GoldenFrames)
                     Assert.That(File.Exists(Path.Combine(gallery, scene.Id, $"frame-{frame}.png")), Is.True, $"{scene.Id} frame {frame}");
+                Assert.That(html, Does.Contain($"<h2 id=\"chapter-{scene.Chapter}\">{scene.Chapter} {GalleryCommand.ChapterTitle(scene.Chapter)}"));
             }
-            foreach (var chapter in SceneCatalog.All.Select(s => s.Chapter).Distinct())
-                Assert.That(html, Does.Contain($"<h2 id=\"chapter-{chapter}\">{chapter} {GalleryCommand.ChapterTitle(chapter)}"));
+            Assert.That(stdout.ToString(), Does.Contain($"{scenes.Count} scenes; open"));
         });
     }
-}
-
-/// <summary>A student's VBO cube: the book's finished VBOExample, as a student who got it right would hand in.</summary>
-[Exercise(Id)]
-public sealed class StudentVboCube : GameApplication.Chapters.C10_Optimization.VBOExample
-{
-    public const string Id = "vbo-cube";
 }

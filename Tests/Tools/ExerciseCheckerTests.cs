@@ -8,35 +8,24 @@ namespace Tests.Tools;
 
 public class ExerciseCheckerTests
 {
-    static readonly TimeSpan Timeout = ExerciseChecker.DefaultTimeout;
-
-    [Test]
-    public void TheReferencePassesAgainstItself()
-    {
-        var result = ExerciseChecker.Check(Exercise, new(Id, "reference", Exercise.Create, null), Timeout);
-        Assert.Multiple(() =>
-        {
-            Assert.That(result.Passed, Is.True, result.Describe());
-            Assert.That(result.MatchingFraction, Is.EqualTo(1.0));
-            Assert.That(result.WorstDelta, Is.Zero);
-            Assert.That(result.Frames.Select(f => f.Frame), Is.EqualTo(new[] { 0, 5 }), "every golden frame is compared");
-        });
-    }
-
     [Test]
     public void AStudentsAnswerFoundByItsAttributePasses()
     {
         var student = new ExerciseDiscovery(typeof(ExerciseTestScenes).Assembly).Find(Id);
         Assert.That(student.Problem, Is.Null);
-        var result = ExerciseChecker.Check(Exercise, student, Timeout);
-        Assert.That(result.Passed, Is.True, result.Describe());
-        Assert.That(result.StudentName, Does.EndWith(nameof(StudentAnswer)));
+        var result = ExerciseTestScenes.Check(student.Name, student.Create!);
+        Assert.Multiple(() =>
+        {
+            Assert.That(result.Passed, Is.True, result.Describe());
+            Assert.That(result.StudentName, Does.EndWith(nameof(StudentAnswer)));
+            Assert.That(result.Frames.Select(f => f.Frame), Is.EqualTo(new[] { 0, 5 }), "every golden frame is compared");
+        });
     }
 
     [Test]
     public void AnUntouchedStarterFails()
     {
-        var result = ExerciseChecker.Check(Exercise, Student<UntouchedStarter>(), Timeout);
+        var result = Check<UntouchedStarter>();
         Assert.Multiple(() =>
         {
             Assert.That(result.Passed, Is.False);
@@ -49,7 +38,7 @@ public class ExerciseCheckerTests
     [Test]
     public void TheLightInTheWrongPlaceFailsWithADiffWhereTheLightShouldBe()
     {
-        var result = ExerciseChecker.Check(Exercise, Student<WrongLight>(), Timeout);
+        var result = Check<WrongLight>();
         Assert.That(result.Passed, Is.False, result.Describe());
         var frame = result.Frames[0];
         var diff = frame.Diff!.DiffImage!;
@@ -69,11 +58,11 @@ public class ExerciseCheckerTests
     [Test]
     public void AThrowingSceneIsReportedWithItsReason()
     {
-        var result = ExerciseChecker.Check(Exercise, Student<Throwing>(), Timeout);
+        var result = Check<Throwing>();
         Assert.Multiple(() =>
         {
             Assert.That(result.Passed, Is.False);
-            Assert.That(result.Failure, Does.Contain("InvalidOperationException").And.Contain("student bug in Update"));
+            Assert.That(result.Failure, Does.StartWith("threw InvalidOperationException: student bug in Update (in Throwing.Update, ExerciseTestScenes.cs:"));
             Assert.That(result.Frames.All(f => f.Reference != null && f.Student == null), Is.True, "the report still shows the reference");
         });
     }
@@ -81,7 +70,7 @@ public class ExerciseCheckerTests
     [Test]
     public void AGLErrorIsAFailure()
     {
-        var result = ExerciseChecker.Check(Exercise, Student<LeavesGLError>(), Timeout);
+        var result = Check<LeavesGLError>();
         Assert.That(result.Passed, Is.False);
         Assert.That(result.Failure, Does.Contain("OpenGL error").And.Contain("InvalidEnum"));
     }
@@ -89,26 +78,20 @@ public class ExerciseCheckerTests
     [Test]
     public void AConstructorThatThrowsIsReportedByItsOwnException()
     {
-        var result = ExerciseChecker.Check(Exercise, new(Id, "ctor", () => throw new ArgumentException("bad start"), null), Timeout);
+        var result = ExerciseTestScenes.Check("ctor", () => throw new ArgumentException("bad start"));
         Assert.That(result.Failure, Does.Contain("ArgumentException").And.Contain("bad start"));
     }
 
     [Test]
-    public void AHangingSceneTimesOutAndTheCheckerGoesOn()
+    public void OurOwnSceneThatHangsTimesOut()
     {
+        // The references and the gallery render our scenes on a thread of their own with a time limit; a
+        // student's scene never runs that way (IsolationTests).
         Hanging.Release.Reset();
         try
         {
-            var hung = ExerciseChecker.Check(Exercise, Student<Hanging>(), TimeSpan.FromSeconds(1));
-            var thrown = ExerciseChecker.Check(Exercise, Student<Throwing>(), Timeout);
-            var next = ExerciseChecker.Check(Exercise, new(Id, "reference", Exercise.Create, null), Timeout);
-            Assert.Multiple(() =>
-            {
-                Assert.That(hung.Passed, Is.False);
-                Assert.That(hung.Failure, Does.Contain("timed out").And.Contain("1 s"));
-                Assert.That(thrown.Failure, Does.Contain("student bug"));
-                Assert.That(next.Passed, Is.True, "the checker still renders after a hung and a throwing scene: " + next.Describe());
-            });
+            var hung = ExerciseChecker.RenderOnOwnThread(() => new Hanging(), [0], null, TimeSpan.FromSeconds(1));
+            Assert.That(hung.Failure, Does.Contain("timed out").And.Contain("1 s"));
         }
         finally
         {
@@ -120,7 +103,7 @@ public class ExerciseCheckerTests
     public void AMissingImplementationIsAFailureWithTheReason()
     {
         var student = new ExerciseDiscovery(typeof(ExerciseTestScenes).Assembly).Find("tools-test-nobody-did-this");
-        var result = ExerciseChecker.Check(Exercise, student, Timeout);
+        var result = ExerciseChecker.Judge(Exercise, student.Name, Render(Exercise.Create), new(null, student.Problem));
         Assert.That(result.Passed, Is.False);
         Assert.That(result.Failure, Does.Contain("no class in Tests is marked [Exercise(\"tools-test-nobody-did-this\")]"));
     }
@@ -132,9 +115,9 @@ public class ExerciseCheckerTests
         if (Directory.Exists(folder)) Directory.Delete(folder, recursive: true);
         var results = new[]
         {
-            ExerciseChecker.Check(Exercise, new(Id, "reference", Exercise.Create, null), Timeout),
-            ExerciseChecker.Check(Exercise, Student<WrongLight>(), Timeout),
-            ExerciseChecker.Check(Exercise, Student<Throwing>(), Timeout),
+            Check<StudentAnswer>(),
+            Check<WrongLight>(),
+            Check<Throwing>(),
         };
         string page = CheckReport.Write(folder, "test report", results);
         string html = File.ReadAllText(page);
@@ -154,9 +137,9 @@ public class ExerciseCheckerTests
         Assert.That(csv, Is.EqualTo(new[]
         {
             "exercise,section,student,result,matching,worst_delta,reason",
-            $"{Id},9.9.1,reference,PASS,1.000000,0,",
+            $"{Id},9.9.1,StudentAnswer,PASS,{results[0].MatchingFraction.ToString("0.000000", System.Globalization.CultureInfo.InvariantCulture)},{results[0].WorstDelta},",
             $"{Id},9.9.1,WrongLight,FAIL,{results[1].MatchingFraction.ToString("0.000000", System.Globalization.CultureInfo.InvariantCulture)},{results[1].WorstDelta},",
-            $"{Id},9.9.1,Throwing,FAIL,,,threw InvalidOperationException: student bug in Update (in Throwing.Update)",
+            $"{Id},9.9.1,Throwing,FAIL,,,\"{results[2].Failure}\"",
         }));
         var diff = Png.Read(Path.Combine(folder, Id, "frame-0.diff.png"));
         var (x, y) = TestRender.NdcToPixel(LightX, 0, ExerciseChecker.Width, ExerciseChecker.Height);

@@ -44,15 +44,47 @@ public static class ExerciseTestScenes
         }
     }
 
-    /// <summary>A student's correct answer (found through its attribute).</summary>
+    /// <summary>
+    /// A student's correct answer (found through its attribute), written from the prompt rather than from the
+    /// reference: its own loops and arrays, the same 20x20 quads and the same light.
+    /// </summary>
     [Exercise(Id)]
-    public sealed class StudentAnswer() : LitQuad(-0.5f);
+    public sealed class StudentAnswer : Game
+    {
+        public override void Render() => StudentQuad(-0.5f);
+    }
+
+    /// <summary>The light on the wrong side: the same student's code with x = +0.5.</summary>
+    public sealed class WrongLight : Game
+    {
+        public override void Render() => StudentQuad(0.5f);
+    }
+
+    static void StudentQuad(float lightX)
+    {
+        float[] position = [lightX, 0f, 0.5f, 1f], white = [1f, 1f, 1f, 1f];
+        GL.Enable(EnableCap.Lighting);
+        GL.Enable(EnableCap.Light0);
+        GL.Light(LightName.Light0, LightParameter.Position, position);
+        GL.Light(LightName.Light0, LightParameter.Diffuse, white);
+        GL.Light(LightName.Light0, LightParameter.QuadraticAttenuation, 1.5f);
+        GL.Normal3(0f, 0f, 1f);
+        GL.Begin(PrimitiveType.Quads);
+        const float step = 0.1f;
+        for (int column = 0; column < 20; column++)
+        {
+            float left = column * step - 1, right = (column + 1) * step - 1;
+            for (int row = 0; row < 20; row++)
+            {
+                float bottom = row * step - 1, top = (row + 1) * step - 1;
+                GL.Vertex2(left, bottom); GL.Vertex2(right, bottom); GL.Vertex2(right, top); GL.Vertex2(left, top);
+            }
+        }
+        GL.End();
+    }
 
     /// <summary>The starter as handed out: draws nothing.</summary>
     public sealed class UntouchedStarter : Game;
-
-    /// <summary>The light on the wrong side.</summary>
-    public sealed class WrongLight() : LitQuad(-LightX);
 
     public sealed class Throwing : Game
     {
@@ -71,7 +103,16 @@ public static class ExerciseTestScenes
         public override void Render() => Release.Wait();
     }
 
-    public static ExerciseImplementation Student<T>() where T : Game, new() => new(Id, typeof(T).Name, () => new T(), null);
+    static readonly Lazy<ExerciseChecker.RenderOutcome> Reference = new(() => Render(Exercise.Create));
+
+    /// <summary>Renders one of these test scenes (our code, so on a thread here) at the exercise's frames.</summary>
+    public static ExerciseChecker.RenderOutcome Render(Func<Game> create) =>
+        ExerciseChecker.RenderOnOwnThread(create, Exercise.GoldenFrames, Exercise.Script, IsolationLimits.DefaultTimeout);
+
+    /// <summary>The verdict on <typeparamref name="T"/> against the reference.</summary>
+    public static ExerciseResult Check<T>() where T : Game, new() => Check(typeof(T).Name, () => new T());
+
+    public static ExerciseResult Check(string name, Func<Game> create) => ExerciseChecker.Judge(Exercise, name, Reference.Value, Render(create));
 }
 
 /// <summary>Classes for the discovery tests: each id marks one case.</summary>

@@ -16,8 +16,8 @@ public class LocaleTests
     [Test]
     public void VerdictsReportAndCsvUseAPointAndNoSpaceBeforePercent()
     {
-        var reference = ExerciseChecker.RenderOnOwnThread(Exercise.Create, [0, 5], null, ExerciseChecker.DefaultTimeout);
-        var wrong = ExerciseChecker.RenderOnOwnThread(() => new WrongLight(), [0, 5], null, ExerciseChecker.DefaultTimeout);
+        var reference = ExerciseChecker.RenderOnOwnThread(Exercise.Create, [0, 5], null, IsolationLimits.DefaultTimeout);
+        var wrong = ExerciseChecker.RenderOnOwnThread(() => new WrongLight(), [0, 5], null, IsolationLimits.DefaultTimeout);
         var result = ExerciseChecker.Judge(Exercise, "WrongLight", reference, wrong);
         string folder = Path.Combine(TestContext.CurrentContext.WorkDirectory, "tools-locale-report");
         if (Directory.Exists(folder)) Directory.Delete(folder, recursive: true);

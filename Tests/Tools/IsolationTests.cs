@@ -1,0 +1,60 @@
+using GameApplication.Cli;
+using GameApplication.Grading;
+
+namespace Tests.Tools;
+
+/// <summary>
+/// A student's code runs in a process of its own: whatever one exercise does — overflow the stack, hang, allocate
+/// without end, call Environment.Exit, write to a wild address, throw — that exercise fails with the reason, and
+/// every other exercise is graded as if it had run alone. The checker runs in this process; the students' in theirs.
+/// </summary>
+public class IsolationTests
+{
+    static readonly IsolationLimits Limits = new(TimeSpan.FromSeconds(10), IsolationLimits.MinMemoryMegabytes);
+
+    static (int ExitCode, string Stdout, string[] Csv) Check(string[] ids, string assembly, Isolation isolation, string name)
+    {
+        string report = Path.Combine(TestContext.CurrentContext.WorkDirectory, name);
+        var stdout = new StringWriter();
+        int code = CheckCommand.Run(ids, false, assembly, false, report, Limits, isolation, stdout, new StringWriter());
+        return (code, stdout.ToString(), File.ReadAllLines(Path.Combine(report, "summary.csv")));
+    }
+
+    static void AssertVerdicts((int ExitCode, string Stdout, string[] Csv) run)
+    {
+        Assert.That(run.ExitCode, Is.EqualTo(1), run.Stdout);
+        var rows = run.Csv.Skip(1).Select(l => l.Split(',', 7)).ToDictionary(f => f[0]);
+        Assert.Multiple(() =>
+        {
+            foreach (var (id, passes, reason) in StudentAssemblies.MixedVerdicts)
+            {
+                Assert.That(rows.ContainsKey(id), Is.True, $"{id} is in the CSV");
+                if (!rows.TryGetValue(id, out var row)) continue;
+                Assert.That(row[3], Is.EqualTo(passes ? "PASS" : "FAIL"), $"{id}: {string.Join(',', row)}");
+                string line = run.Stdout.Split('\n').Single(l => l.Contains($"  {id} "));
+                Assert.That(line, Does.Contain(reason), id);
+            }
+        });
+    }
+
+    [Test]
+    public void EachWayOfBreakingFailsOnlyItsOwnExerciseAndTheReportIsWritten()
+    {
+        string assembly = StudentAssemblies.Build("Mixed", StudentAssemblies.MixedSource);
+        // The hang comes first: in-process, its abandoned thread went on to break the exercise after it.
+        string[] order = ["rotate", "polygon-modes", "polygon-smooth", "culling", "scale-quarter", "box-demo", "matrix-stack", "ortho-aspect"];
+        var run = Check(order, assembly, Isolation.PerExercise, "tools-isolation-per-exercise");
+        AssertVerdicts(run);
+        string line = run.Stdout.Split('\n').Single(l => l.Contains("  ortho-aspect "));
+        Assert.That(line, Does.Contain("(in Indexing.Render, Mixed.cs:"), "located at the student's line, not at the list's ThrowHelper");
+        Assert.That(run.Stdout.Split('\n').Single(l => l.Contains("  polygon-smooth ")), Does.Contain("Recursing.Deeper"));
+    }
+
+    [Test]
+    public void TheSameVerdictsInReverseOrderWithOneProcessPerStudent()
+    {
+        string assembly = StudentAssemblies.Build("Mixed", StudentAssemblies.MixedSource);
+        var order = StudentAssemblies.MixedVerdicts.Select(v => v.Id).Reverse().ToArray();
+        AssertVerdicts(Check(order, assembly, Isolation.PerStudent, "tools-isolation-per-student"));
+    }
+}
