@@ -3,7 +3,7 @@ using Math_Implementation;
 namespace Tests.MathTests;
 
 /// <summary>
-/// Screen positions that the chapter spec (1.5) computed with an independent implementation of the book's
+/// Screen positions that were computed for section 1.5 with an independent implementation of the book's
 /// maths (800x600, origin top-left): our Matrix4/MatrixStack must put the book's scenes in the same places.
 /// These are the numbers the 1.5 scenes' pixel probes rely on.
 /// </summary>
@@ -103,7 +103,7 @@ public class SpecPictureTests
     public void CustomStackExample()
     {
         // 1.5.10.2, exactly as the book uses the stack: Load(view); Push; Mul(T·R·S); draw; Push; Mul(T·R·S); draw; Pop; Pop.
-        Matrix4 projection = Matrix4.Projection(60.0f, W / H, 0.01f, 1000.0f);
+        Matrix4 projection = Matrix4.Perspective(60.0f, W / H, 0.01f, 1000.0f);
         var stack = new MatrixStack();
         stack.Load(Matrix4.LookAt(new Vector3(-5, 5, -2), new Vector3(0, 0, 0), new Vector3(0, 1, 0)));
         Matrix4 model = Matrix4.Translate(new Vector3(-2, 1, 3)) * Matrix4.AngleAxis(45, 1, 0, 0) * Matrix4.Scale(new Vector3(0.5f, 0.5f, 0.5f));
