@@ -1,4 +1,5 @@
 using System.Drawing;
+using GameApplication.Overlay;
 using GameFramework;
 using GameFramework.Hosting;
 using GameFramework.Imaging;
@@ -10,7 +11,9 @@ namespace GameApplication;
 
 /// <summary>
 /// The window of book section 1.3: 800x600, CadetBlue clear, callbacks forwarded to the current
-/// <see cref="Game"/>, Alt+Enter fullscreen. The companion adds stepping through the scene catalogue.
+/// <see cref="Game"/>, Alt+Enter fullscreen. The companion adds stepping through the scene catalogue, a help
+/// overlay and scene browser drawn in GL, and pause, single step and slow motion on the one fixed-step loop
+/// the offscreen host uses too, so the window's frame N is the offscreen frame N.
 /// </summary>
 public sealed class MainGameWindow : GameWindow
 {
@@ -20,19 +23,48 @@ public sealed class MainGameWindow : GameWindow
     public static MainGameWindow? Window;
     public static bool IsFullscreen;
 
-    public const string HostKeys =
-        "PageDown/PageUp next/previous scene, Ctrl+PageDown/PageUp next/previous chapter, F5 restart, " +
-        "F12 save screenshot, F1 help, Alt+Enter fullscreen, Escape quit";
+    /// <summary>
+    /// The window's own keys. None is a key a catalogue scene reads (Space, letters, arrows belong to scenes;
+    /// a test checks every scene's Keys), except Right, which steps only while paused, when no scene sees input.
+    /// </summary>
+    public static readonly IReadOnlyList<(string Keys, string Does)> HostKeyTable =
+    [
+        ("F1", "help overlay on/off"),
+        ("F2 or Tab", "scene browser (type to filter)"),
+        ("F3 or Pause", "pause/resume the scene's Update"),
+        (". or Right", "paused: one 1/60 s step"),
+        ("F4", "slow motion (x0.25) on/off"),
+        ("PageDown/PageUp", "next/previous scene"),
+        ("Ctrl+PageDown/PageUp", "next/previous chapter"),
+        ("F5", "restart the scene"),
+        ("F12", "save a screenshot"),
+        ("Alt+Enter", "fullscreen"),
+        ("Escape", "close the browser, or quit"),
+    ];
+
+    /// <summary>The keys the window takes for itself, never passed to a scene.</summary>
+    public static readonly IReadOnlySet<Key> HostOnlyKeys = new HashSet<Key>
+        { Key.F1, Key.F2, Key.Tab, Key.F3, Key.Pause, Key.Period, Key.F4, Key.F5, Key.F12, Key.PageUp, Key.PageDown };
+
+    public static string HostKeys => string.Join(", ", HostKeyTable.Select(k => $"{k.Keys} {k.Does}"));
 
     readonly HashSet<Key> keysHeld = [];
     readonly HashSet<MouseButton> buttonsHeld = [];
-    // Pressed since the last update, so a tap released before the update still counts once.
-    readonly HashSet<Key> keysTapped = [];
+    // Pressed since the host's last look / the scene's last step, so a tap released before either still counts once.
+    readonly HashSet<Key> hostTapped = [], sceneTapped = [];
     readonly HashSet<MouseButton> buttonsTapped = [];
+    readonly Queue<char> typed = new();
+    readonly InputManager hostInput = new();
     int mouseX, mouseY;
     int sceneIndex;
-    SceneDriver? driver;
+    FixedStepLoop? loop;
     bool reportedError;
+    InputScript? sceneScript; // scripted scene input (RunFrames) instead of the keyboard
+
+    readonly OverlayText overlay = new();
+    readonly SceneBrowser browser = new(SceneCatalog.All);
+    bool showingHelp, browsing;
+    double fps;
 
     MainGameWindow(int sceneIndex)
         : base(DefaultWidth, DefaultHeight, new GraphicsMode(new ColorFormat(8, 8, 8, 8), 24, 8), "Game Name")
@@ -40,11 +72,17 @@ public sealed class MainGameWindow : GameWindow
         this.sceneIndex = sceneIndex;
         VSync = VSyncMode.On; // on by default, but take no chances
         Load += (_, _) => StartScene();
-        UpdateFrame += (_, e) => UpdateScene((float)e.Time);
-        RenderFrame += (_, _) => { RenderScene(); SwapBuffers(); };
-        Unload += (_, _) => StopScene();
-        KeyDown += (_, e) => { keysHeld.Add(e.Key); keysTapped.Add(e.Key); };
+        UpdateFrame += (_, e) => Tick(e.Time);
+        RenderFrame += (_, e) =>
+        {
+            if (e.Time > 0) fps = fps == 0 ? 1 / e.Time : fps * 0.9 + 0.1 / e.Time;
+            RenderScene();
+            SwapBuffers();
+        };
+        Unload += (_, _) => { StopScene(); overlay.Dispose(); };
+        KeyDown += (_, e) => { keysHeld.Add(e.Key); hostTapped.Add(e.Key); sceneTapped.Add(e.Key); };
         KeyUp += (_, e) => keysHeld.Remove(e.Key);
+        KeyPress += (_, e) => typed.Enqueue(e.KeyChar);
         MouseDown += (_, e) => { buttonsHeld.Add(e.Button); buttonsTapped.Add(e.Button); };
         MouseUp += (_, e) => buttonsHeld.Remove(e.Button);
         MouseMove += (_, e) => (mouseX, mouseY) = (e.X, e.Y);
@@ -55,20 +93,13 @@ public sealed class MainGameWindow : GameWindow
 
     SceneInfo Scene => outsideScene ?? SceneCatalog.All[sceneIndex];
 
-    bool showingKeys;
+    string? CataloguePosition => outsideScene == null ? $"{sceneIndex + 1}/{SceneCatalog.All.Count}" : null;
 
     /// <summary>"1.4.9 Quadrilaterals and Polygons — Sample (2/15)", as the window title.</summary>
     string SceneTitle => $"{Scene.Section} {Scene.SectionTitle} — {Scene.Title}" +
-        (outsideScene == null ? $" ({sceneIndex + 1}/{SceneCatalog.All.Count})" : "") + "   [F1: keys]";
+        (CataloguePosition != null ? $" ({CataloguePosition})" : "") + "   [F1: help, F2: scenes]";
 
-    /// <summary>F1 shows the keys in the title (and on the console) until pressed again.</summary>
-    void ToggleKeyHelp()
-    {
-        showingKeys = !showingKeys;
-        string keys = Scene.Keys.Length > 0 ? $"Scene: {Scene.Keys}. {HostKeys}" : HostKeys;
-        Title = showingKeys ? keys : SceneTitle;
-        if (showingKeys) Console.WriteLine($"Keys: {keys}");
-    }
+    public HostStatus Status => new(loop?.Frame ?? 0, fps, loop?.Paused ?? false, loop?.SlowMotion ?? false);
 
     /// <summary>Opens the window; fails with an <see cref="EnvironmentError"/> when there is no X display.</summary>
     public static MainGameWindow Open(SceneInfo scene)
@@ -109,23 +140,25 @@ public sealed class MainGameWindow : GameWindow
     {
         base.OnResize(e); // You must call this!
         Rectangle drawingArea = ClientRectangle;
-        driver?.Resize(drawingArea.Width, drawingArea.Height);
+        loop?.Driver.Resize(drawingArea.Width, drawingArea.Height);
     }
 
     void StartScene()
     {
-        driver = new SceneDriver(Scene.Create());
+        bool paused = loop?.Paused ?? false, slow = loop?.SlowMotion ?? false; // kept across scene switches
+        var driver = new SceneDriver(Scene.Create());
         driver.Start(ClientSize.Width, ClientSize.Height);
+        loop = new FixedStepLoop(driver) { Paused = paused, SlowMotion = slow };
         reportedError = false;
-        showingKeys = false;
         Title = SceneTitle;
         Console.WriteLine($"{Scene.Section} {Scene.Title}: {Scene.Teaches}" + (Scene.Keys.Length > 0 ? $" Keys: {Scene.Keys}" : ""));
+        Console.WriteLine(SceneSource.Describe(Scene, driver.Game.GetType()));
     }
 
     void StopScene()
     {
-        driver?.Stop();
-        driver = null;
+        loop?.Driver.Stop();
+        loop = null;
     }
 
     void SwitchTo(int index)
@@ -136,32 +169,93 @@ public sealed class MainGameWindow : GameWindow
         StartScene();
     }
 
-    InputFrame CurrentInput()
+    /// <summary>What the keyboard and mouse look like now, with the keys tapped since <paramref name="tapped"/> was last drained.</summary>
+    InputFrame Snapshot(HashSet<Key> tapped, bool forScene)
     {
         var frame = new InputFrame { MouseX = mouseX, MouseY = mouseY };
         frame.Keys.UnionWith(keysHeld);
-        frame.Keys.UnionWith(keysTapped);
-        frame.Buttons.UnionWith(buttonsHeld);
-        frame.Buttons.UnionWith(buttonsTapped);
-        keysTapped.Clear();
-        buttonsTapped.Clear();
+        frame.Keys.UnionWith(tapped);
+        tapped.Clear();
+        if (forScene)
+        {
+            frame.Keys.ExceptWith(HostOnlyKeys);
+            frame.Buttons.UnionWith(buttonsHeld);
+            frame.Buttons.UnionWith(buttonsTapped);
+            buttonsTapped.Clear();
+        }
         return frame;
     }
 
-    void UpdateScene(float dTime)
+    /// <summary>The input of the scene's next step: the script's, or the keyboard's (nothing while the browser has it).</summary>
+    InputFrame NextSceneInput()
     {
-        if (driver == null) return;
-        driver.Update(dTime, CurrentInput());
-        var input = driver.Input;
+        if (sceneScript != null) return sceneScript.FrameAt(loop!.Frame + 1);
+        var frame = Snapshot(sceneTapped, forScene: true);
+        return browsing ? new InputFrame { MouseX = frame.MouseX, MouseY = frame.MouseY } : frame;
+    }
+
+    /// <summary>One tick of the window's clock: the host reads its keys, then the loop runs the steps that are due.</summary>
+    void Tick(double realSeconds)
+    {
+        if (loop == null) return;
+        hostInput.Update(Snapshot(hostTapped, forScene: false));
+        HandleHostKeys();
+        loop?.Advance(realSeconds, NextSceneInput);
+    }
+
+    void HandleHostKeys()
+    {
+        var input = hostInput;
         bool alt = input.KeyDown(Key.AltLeft) || input.KeyDown(Key.AltRight);
         bool ctrl = input.KeyDown(Key.ControlLeft) || input.KeyDown(Key.ControlRight);
+        var chars = typed.ToArray();
+        typed.Clear();
+        if (browsing)
+        {
+            HandleBrowserKeys(input, chars);
+            return;
+        }
         if (alt && input.KeyPressed(Key.Enter)) ToggleFullscreen();
         else if (input.KeyPressed(Key.Escape)) Exit();
         else if (input.KeyPressed(Key.PageDown)) SwitchTo(ctrl ? ChapterStart(+1) : sceneIndex + 1);
         else if (input.KeyPressed(Key.PageUp)) SwitchTo(ctrl ? ChapterStart(-1) : sceneIndex - 1);
         else if (input.KeyPressed(Key.F5)) SwitchTo(sceneIndex);
-        else if (input.KeyPressed(Key.F1)) ToggleKeyHelp();
+        else if (input.KeyPressed(Key.F1)) showingHelp = !showingHelp;
+        else if (input.KeyPressed(Key.F2) || input.KeyPressed(Key.Tab)) OpenBrowser();
+        else if (input.KeyPressed(Key.F3) || input.KeyPressed(Key.Pause)) loop!.Paused = !loop.Paused;
+        else if (input.KeyPressed(Key.F4)) loop!.SlowMotion = !loop.SlowMotion;
+        else if (input.KeyPressed(Key.Period) || (loop!.Paused && input.KeyPressed(Key.Right))) Step();
         else if (input.KeyPressed(Key.F12)) SaveScreenshotNextFrame = $"screenshot-{Scene.Id}-{DateTime.Now:yyyyMMdd-HHmmss}.png";
+    }
+
+    /// <summary>`.`: pauses if running, then advances exactly one fixed step.</summary>
+    void Step()
+    {
+        loop!.Paused = true;
+        loop.RequestStep();
+    }
+
+    void OpenBrowser()
+    {
+        browsing = true;
+        browser.Open(outsideScene == null ? sceneIndex : -1);
+    }
+
+    void HandleBrowserKeys(InputManager input, char[] chars)
+    {
+        if (input.KeyPressed(Key.Escape) || input.KeyPressed(Key.F2) || input.KeyPressed(Key.Tab)) { browsing = false; return; }
+        if (input.KeyPressed(Key.Enter) || input.KeyPressed(Key.KeypadEnter))
+        {
+            browsing = false;
+            if (browser.Highlighted is int chosen) SwitchTo(chosen);
+            return;
+        }
+        if (input.KeyPressed(Key.Up)) browser.Move(-1);
+        if (input.KeyPressed(Key.Down)) browser.Move(+1);
+        if (input.KeyPressed(Key.PageUp)) browser.Move(-10);
+        if (input.KeyPressed(Key.PageDown)) browser.Move(+10);
+        if (input.KeyPressed(Key.BackSpace)) browser.Backspace();
+        foreach (char c in chars) browser.Type(c);
     }
 
     /// <summary>The first scene of the next (+1) or previous (-1) chapter.</summary>
@@ -179,8 +273,14 @@ public sealed class MainGameWindow : GameWindow
 
     void RenderScene()
     {
-        if (driver == null) return;
-        driver.Render();
+        if (loop == null) return;
+        RenderSceneFrame();
+        DrawOverlay();
+    }
+
+    void RenderSceneFrame()
+    {
+        loop!.Driver.Render();
         try { GLCheck.ThrowIfError($"{Scene.Id} frame"); }
         catch (GLErrorException e) when (!reportedError)
         {
@@ -188,6 +288,7 @@ public sealed class MainGameWindow : GameWindow
             reportedError = true;
         }
         catch (GLErrorException) { }
+        // The screenshot is the scene's frame, taken before the overlay is drawn over it.
         if (SaveScreenshotNextFrame != null)
         {
             Png.Write(SaveScreenshotNextFrame, FrameCapture.Read(ClientSize.Width, ClientSize.Height));
@@ -196,30 +297,60 @@ public sealed class MainGameWindow : GameWindow
         }
     }
 
+    void DrawOverlay()
+    {
+        int w = ClientSize.Width, h = ClientSize.Height;
+        if (browsing)
+            overlay.Draw(browser.Lines(overlay.Rows(h), overlay.Columns(w), Cli.GalleryCommand.ChapterTitles), w, h);
+        else if (showingHelp)
+            overlay.Draw(HelpScreen.Lines(Scene, CataloguePosition, Status, HostKeyTable, overlay.Columns(w)), w, h);
+        else if (loop!.Paused || loop.SlowMotion)
+            overlay.Draw([new OverlayLine(HelpScreen.StatusLine(Status), Color.FromArgb(160, 255, 160))], w, h, atBottom: true);
+    }
+
     /// <summary>
-    /// Runs the scene for <paramref name="frames"/> fixed 1/60 s steps instead of real time, each an
-    /// update and a render, and returns the last frame: equal to the offscreen frame of that number.
+    /// Runs the scene for <paramref name="frames"/> fixed 1/60 s steps the way a student steps it: paused from
+    /// the start, then one `.` per frame through the same key handling and loop as the keyboard, with real
+    /// time passing in between (which a paused scene must ignore). Each step is rendered, with the paused
+    /// status line over it; the last frame is returned as the scene drew it, equal to the offscreen frame of
+    /// that number.
     /// </summary>
     public RgbaImage RunFrames(int frames, InputScript? script)
     {
-        script ??= Scene.Script ?? InputScript.None;
+        sceneScript = script ?? Scene.Script ?? InputScript.None;
         Visible = true;
         ProcessEvents();
-        var scripted = new SceneDriver(Scene.Create());
-        scripted.Start(ClientSize.Width, ClientSize.Height);
+        StartScene();
         GLCheck.ThrowIfError("Initialize and Resize");
+        PressHostKey(Key.F3);
         RgbaImage? last = null;
         // Frame 0 is the render before any update, as in the offscreen host.
         for (int i = 0; i <= frames; i++)
         {
             ProcessEvents();
-            if (i > 0) scripted.Update(SceneDriver.FixedTimestep, script.FrameAt(i));
-            scripted.Render();
+            if (i > 0) PressHostKey(Key.Period);
+            if (loop!.Frame != i) throw new InvalidOperationException($"the window is at frame {loop.Frame} after {i} steps");
+            RenderSceneFrame();
             GLCheck.ThrowIfError($"rendering frame {i}");
             if (i == frames) last = FrameCapture.Read(ClientSize.Width, ClientSize.Height);
+            // The paused status line is drawn over every frame but the captured one comes first: the next
+            // frame's equality with the offscreen host shows the overlay left no state behind.
+            DrawOverlay();
+            GLCheck.ThrowIfError($"the overlay over frame {i}");
             SwapBuffers();
         }
-        scripted.Stop();
+        StopScene();
+        sceneScript = null;
         return last!;
+    }
+
+    /// <summary>A tap of <paramref name="key"/> as the keyboard would deliver it, then a tick with a quarter second of real time.</summary>
+    void PressHostKey(Key key)
+    {
+        keysHeld.Add(key);
+        hostTapped.Add(key);
+        Tick(0.25);
+        keysHeld.Remove(key);
+        Tick(0.25);
     }
 }

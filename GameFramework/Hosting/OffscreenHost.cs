@@ -21,6 +21,7 @@ public static class OffscreenHost
 
         using var context = new OffscreenContext(width, height);
         var driver = new SceneDriver(create());
+        var loop = new FixedStepLoop(driver);
         var result = new List<(int, RgbaImage)>();
         driver.Start(width, height);
         GLCheck.ThrowIfError("Initialize and Resize");
@@ -28,7 +29,7 @@ public static class OffscreenHost
         {
             for (int frame = 0, next = 0; next < wanted.Length; frame++)
             {
-                if (frame > 0) driver.Update(SceneDriver.FixedTimestep, script.FrameAt(frame));
+                if (frame > 0) loop.Step(script.FrameAt(frame));
                 bool isWanted = frame == wanted[next];
                 if (!isWanted && !everyFrame) continue;
                 driver.Render();

@@ -5,8 +5,8 @@ namespace GameFramework.Hosting;
 
 /// <summary>
 /// What both hosts do with a scene (book 1.3.2/1.3.4): Initialize, then Resize with the viewport set,
-/// Update with buffered input, Render after a CadetBlue clear, Shutdown. The window calls it in real
-/// time, the offscreen host with a fixed timestep.
+/// Update with buffered input, Render after a CadetBlue clear, Shutdown. Both hosts update it through
+/// <see cref="FixedStepLoop"/>, in steps of <see cref="FixedTimestep"/>.
 /// </summary>
 public sealed class SceneDriver(Game game)
 {

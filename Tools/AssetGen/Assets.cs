@@ -19,6 +19,7 @@ public static class Assets
         ("ui_atlas.png", Png.Encode(UiAtlas())),
         ("snow.png", Png.Encode(Snowflake())),
         ("checker.png", EncodeRgb(Checker())),
+        ("font.png", Png.Encode(Font.Sheet())),
     ];
 
     // The book's atlas rectangles (X, Y, W, H), top-left origin.

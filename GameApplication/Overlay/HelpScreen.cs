@@ -1,0 +1,68 @@
+using System.Drawing;
+using System.Globalization;
+using GameFramework;
+using GameFramework.Hosting;
+
+namespace GameApplication.Overlay;
+
+/// <summary>What the window's host is doing, for the overlay's status line.</summary>
+/// <param name="Frame">The frame on screen: how many 1/60 s steps the scene has run.</param>
+/// <param name="Fps">Frames per second the window draws (real time).</param>
+/// <param name="Mode">The student-vs-reference view, or null outside an exercise comparison.</param>
+public sealed record HostStatus(int Frame, double Fps, bool Paused, bool SlowMotion, string? Mode = null);
+
+/// <summary>The text of the F1 help overlay and the status line; pure, so it is tested without GL.</summary>
+public static class HelpScreen
+{
+    static readonly Color Heading = Color.FromArgb(255, 230, 90), Key = Color.FromArgb(150, 220, 255), Status = Color.FromArgb(160, 255, 160);
+
+    /// <summary>"frame 120  60 fps  PAUSED (. steps)  SLOW MOTION x0.25".</summary>
+    public static string StatusLine(HostStatus status)
+    {
+        var line = string.Create(CultureInfo.InvariantCulture, $"frame {status.Frame}  {status.Fps:0} fps");
+        if (status.Paused) line += "  PAUSED (. or Right steps 1/60 s)";
+        if (status.SlowMotion) line += string.Create(CultureInfo.InvariantCulture, $"  SLOW MOTION x{FixedStepLoop.SlowMotionSpeed:0.##}");
+        if (status.Mode != null) line += $"  {status.Mode}";
+        return line;
+    }
+
+    /// <summary>The full help: section, scene, what it teaches, its keys, the host's keys, the status.</summary>
+    /// <param name="position">"22/180" in the catalogue, or null for a scene from outside it.</param>
+    /// <param name="columns">Characters per line; longer text is wrapped at spaces.</param>
+    public static IReadOnlyList<OverlayLine> Lines(SceneInfo scene, string? position, HostStatus status, IEnumerable<(string Keys, string Does)> hostKeys, int columns)
+    {
+        var lines = new List<OverlayLine>();
+        void Add(string text, Color color) { foreach (var l in Wrap(text, columns)) lines.Add(new(l, color)); }
+        Add($"{scene.Section} {scene.SectionTitle}", Heading);
+        Add(scene.Title + (scene.IsExercise ? " (exercise)" : "") + $"   [{scene.Id}{(position != null ? $", {position}" : "")}]", Color.White);
+        lines.Add(OverlayLine.Plain(""));
+        Add(scene.Teaches, Color.White);
+        lines.Add(OverlayLine.Plain(""));
+        Add("Scene keys: " + (scene.Keys.Length > 0 ? scene.Keys : "none"), Key);
+        Add("Window keys:", Key);
+        foreach (var (keys, does) in hostKeys) Add($"  {keys,-22} {does}", Key);
+        lines.Add(OverlayLine.Plain(""));
+        Add(StatusLine(status), Status);
+        return lines;
+    }
+
+    /// <summary>Splits at spaces so no line is longer than <paramref name="columns"/> (a longer word is cut).</summary>
+    public static IEnumerable<string> Wrap(string text, int columns)
+    {
+        var line = "";
+        foreach (var word in text.Split(' '))
+        {
+            var w = word;
+            while (w.Length > columns)
+            {
+                if (line.Length > 0) { yield return line; line = ""; }
+                yield return w[..columns];
+                w = w[columns..];
+            }
+            if (line.Length == 0) line = w;
+            else if (line.Length + 1 + w.Length <= columns) line += " " + w;
+            else { yield return line; line = w; }
+        }
+        yield return line;
+    }
+}

@@ -1,0 +1,172 @@
+using System.Drawing;
+using GameFramework;
+using OpenTK.Graphics.OpenGL;
+
+namespace GameApplication.Overlay;
+
+/// <summary>One line of overlay text and its colour.</summary>
+public sealed record OverlayLine(string Text, Color Color)
+{
+    public static OverlayLine Plain(string text) => new(text, Color.White);
+}
+
+/// <summary>
+/// Draws lines of text over the scene with the project's bitmap font (<c>Assets/font.png</c>), in an
+/// orthographic pass like the book's 1.8.12 UI: a pixel-exact projection with y down, a translucent panel,
+/// then one textured quad per character, alpha-tested so only the font's texels are written. Everything it
+/// changes is pushed first and popped after, so the scene's next frame sees exactly the state it left.
+/// The window creates it; offscreen renders and goldens never draw it.
+/// </summary>
+public sealed class OverlayText : IDisposable
+{
+    /// <summary>The font texture's characters in cell order; <c>Tools/AssetGen</c> lays the texture out from the same string.</summary>
+    public const string Characters =
+        " !\"#$%&'()*+,-./0123456789:;<=>?@ABCDEFGHIJKLMNOPQRSTUVWXYZ[\\]^_`abcdefghijklmnopqrstuvwxyz{|}~°±·×é—→";
+
+    /// <summary>Texels per character: the 5x7 glyph and one column and row of spacing.</summary>
+    public const int CharWidth = 6, CharHeight = 8, LineHeight = 9;
+    const int SheetColumns = 16, Cell = 8, SheetWidth = 128, SheetHeight = 64;
+
+    /// <summary>Screen pixels per font texel.</summary>
+    public int Scale { get; init; } = 2;
+    public int Margin => 4 * Scale;
+
+    // Its own manager: a scene's TextureManager.Instance shuts down with the scene, the overlay's font stays.
+    readonly TextureManager textures = new();
+    int font = -1;
+
+    /// <summary>How many characters fit across <paramref name="width"/> pixels inside the panel.</summary>
+    public int Columns(int width) => Math.Max(1, (width - 4 * Margin) / (CharWidth * Scale));
+
+    /// <summary>How many lines fit down <paramref name="height"/> pixels inside the panel.</summary>
+    public int Rows(int height) => Math.Max(1, (height - 4 * Margin) / (LineHeight * Scale));
+
+    /// <summary>The cell of <paramref name="c"/> in the font texture; characters it lacks show as '?'.</summary>
+    public static int CellOf(char c)
+    {
+        int i = Characters.IndexOf(c);
+        return i >= 0 ? i : Characters.IndexOf(c == '–' ? '-' : '?');
+    }
+
+    /// <summary>
+    /// Draws <paramref name="lines"/> in a panel at the top-left of a <paramref name="width"/> x
+    /// <paramref name="height"/> drawable, or at its bottom-left with <paramref name="atBottom"/>.
+    /// </summary>
+    public void Draw(IReadOnlyList<OverlayLine> lines, int width, int height, bool atBottom = false)
+    {
+        if (lines.Count == 0) return;
+        GL.PushAttrib(AttribMask.AllAttribBits);
+        GL.PushClientAttrib(ClientAttribMask.ClientAllAttribBits);
+        // Texture unit 0 carries the font; the others are switched off (1.11 scenes leave combiners on them).
+        int units = GL.GetInteger(GetPName.MaxTextureUnits);
+        for (int unit = units - 1; unit >= 0; unit--)
+        {
+            GL.ActiveTexture(TextureUnit.Texture0 + unit);
+            DisableTexturing();
+        }
+        if (font < 0) LoadFont();
+
+        GL.MatrixMode(MatrixMode.Texture);
+        GL.PushMatrix();
+        GL.LoadIdentity();
+        GL.MatrixMode(MatrixMode.Projection);
+        GL.PushMatrix();
+        GL.LoadIdentity();
+        GL.Ortho(0, width, height, 0, -1, 1); // one unit per pixel, y down, as in the 1.8.12 UI
+        GL.MatrixMode(MatrixMode.Modelview);
+        GL.PushMatrix();
+        GL.LoadIdentity();
+
+        GL.Viewport(0, 0, width, height);
+        foreach (var cap in new[] { EnableCap.Lighting, EnableCap.DepthTest, EnableCap.CullFace, EnableCap.Fog,
+                     EnableCap.StencilTest, EnableCap.ScissorTest, EnableCap.PolygonStipple, EnableCap.ColorLogicOp,
+                     EnableCap.PolygonOffsetFill, EnableCap.ColorMaterial })
+            GL.Disable(cap);
+        for (int plane = 0; plane < 6; plane++) GL.Disable(EnableCap.ClipPlane0 + plane);
+        GL.PolygonMode(MaterialFace.FrontAndBack, OpenTK.Graphics.OpenGL.PolygonMode.Fill);
+        GL.ColorMask(true, true, true, true);
+        GL.ShadeModel(ShadingModel.Flat);
+
+        int columns = lines.Max(l => l.Text.Length);
+        int panelWidth = columns * CharWidth * Scale + 2 * Margin;
+        int panelHeight = lines.Count * LineHeight * Scale + 2 * Margin - Scale;
+        int left = Margin, top = atBottom ? height - Margin - panelHeight : Margin;
+
+        // The panel: black at 70 % so the scene stays visible behind the text.
+        GL.Enable(EnableCap.Blend);
+        GL.BlendEquation(BlendEquationMode.FuncAdd);
+        GL.BlendFunc(BlendingFactorSrc.SrcAlpha, BlendingFactorDest.OneMinusSrcAlpha);
+        GL.Disable(EnableCap.AlphaTest);
+        GL.Color4(0f, 0f, 0f, 0.7f);
+        GL.Begin(PrimitiveType.Quads);
+        GL.Vertex2(left, top);
+        GL.Vertex2(left, top + panelHeight);
+        GL.Vertex2(left + panelWidth, top + panelHeight);
+        GL.Vertex2(left + panelWidth, top);
+        GL.End();
+
+        // The text: nearest-filtered texels at a whole scale, so each texel is exactly Scale x Scale pixels.
+        GL.Disable(EnableCap.Blend);
+        GL.Enable(EnableCap.AlphaTest);
+        GL.AlphaFunc(AlphaFunction.Greater, 0.5f);
+        GL.Enable(EnableCap.Texture2D);
+        GL.BindTexture(TextureTarget.Texture2D, textures.GetGLHandle(font));
+        GL.TexEnv(TextureEnvTarget.TextureEnv, TextureEnvParameter.TextureEnvMode, (int)TextureEnvMode.Modulate);
+        GL.Begin(PrimitiveType.Quads);
+        for (int row = 0; row < lines.Count; row++)
+        {
+            GL.Color4(lines[row].Color);
+            int y = top + Margin + row * LineHeight * Scale;
+            for (int i = 0; i < lines[row].Text.Length; i++)
+            {
+                char c = lines[row].Text[i];
+                if (c == ' ') continue;
+                int cell = CellOf(c);
+                float u0 = cell % SheetColumns * Cell / (float)SheetWidth, v0 = cell / SheetColumns * Cell / (float)SheetHeight;
+                float u1 = u0 + CharWidth / (float)SheetWidth, v1 = v0 + CharHeight / (float)SheetHeight;
+                int x = left + Margin + i * CharWidth * Scale;
+                // v = 0 is the image's top row (TextureManager uploads top row first).
+                GL.TexCoord2(u0, v0); GL.Vertex2(x, y);
+                GL.TexCoord2(u0, v1); GL.Vertex2(x, y + CharHeight * Scale);
+                GL.TexCoord2(u1, v1); GL.Vertex2(x + CharWidth * Scale, y + CharHeight * Scale);
+                GL.TexCoord2(u1, v0); GL.Vertex2(x + CharWidth * Scale, y);
+            }
+        }
+        GL.End();
+
+        GL.MatrixMode(MatrixMode.Modelview);
+        GL.PopMatrix();
+        GL.MatrixMode(MatrixMode.Projection);
+        GL.PopMatrix();
+        GL.MatrixMode(MatrixMode.Texture);
+        GL.PopMatrix();
+        GL.PopClientAttrib();
+        GL.PopAttrib(); // matrix mode, active unit, enables, binding, colour, viewport: all as the scene left them
+    }
+
+    static void DisableTexturing()
+    {
+        foreach (var cap in new[] { EnableCap.Texture1D, EnableCap.Texture2D, EnableCap.Texture3DExt, EnableCap.TextureCubeMap,
+                     EnableCap.TextureGenS, EnableCap.TextureGenT, EnableCap.TextureGenR, EnableCap.TextureGenQ })
+            GL.Disable(cap);
+    }
+
+    void LoadFont()
+    {
+        // A buffer bound for pixel unpacking would turn the upload's pointer into an offset.
+        int unpack = GL.GetInteger(GetPName.PixelUnpackBufferBinding);
+        GL.BindBuffer(BufferTarget.PixelUnpackBuffer, 0);
+        textures.Initialize();
+        font = textures.LoadTexture("Assets/font.png", useNearestFiltering: true);
+        GL.BindBuffer(BufferTarget.PixelUnpackBuffer, unpack);
+    }
+
+    /// <summary>Deletes the font texture; needs the context it was drawn in to be current.</summary>
+    public void Dispose()
+    {
+        if (font < 0) return;
+        textures.UnloadTexture(font);
+        textures.Shutdown();
+        font = -1;
+    }
+}
