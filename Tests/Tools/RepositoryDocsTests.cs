@@ -5,13 +5,7 @@ namespace Tests.Tools;
 /// <summary>The docs check run on the repository itself, as <c>dotnet run --project GameApplication -- docs</c> does.</summary>
 public class RepositoryDocsTests
 {
-    /// <summary>The repository root: the folder above the test binary that holds OpenGL1X.sln.</summary>
-    static string RepositoryRoot()
-    {
-        for (var dir = new DirectoryInfo(AppContext.BaseDirectory); dir != null; dir = dir.Parent)
-            if (File.Exists(Path.Combine(dir.FullName, "OpenGL1X.sln"))) return dir.FullName;
-        throw new InvalidOperationException($"no OpenGL1X.sln above {AppContext.BaseDirectory}");
-    }
+    static string RepositoryRoot() => Tests.Support.Repository.Root();
 
     [Test]
     public void TheDocsCheckFindsNoProblems()
