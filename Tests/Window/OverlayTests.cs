@@ -44,6 +44,9 @@ public class OverlayTests
         overlay.Draw(HelpFor(scene, frame, overlay), W, H);
         GLCheck.ThrowIfError("drawing the overlay");
         var withOverlay = context.ReadPixels();
+        string shot = Path.Combine(TestContext.CurrentContext.WorkDirectory, $"overlay-{sceneId}.png");
+        Png.Write(shot, withOverlay);
+        TestContext.AddTestAttachment(shot, "the help overlay over the scene");
         var after = GLState.Snapshot();
         loop.Step(script.FrameAt(loop.Frame + 1));
         loop.Driver.Render(); // overlay off
