@@ -12,75 +12,158 @@ namespace GameApplication.Cli;
 /// `bench`: what book section 1.10 ("Optimization") claims, measured. The same lit, generated mesh is
 /// drawn in the offscreen context with immediate mode (a <c>GL.Normal3</c> and a <c>GL.Vertex3</c> call
 /// per corner), with pinned client-side vertex arrays and with vertex buffer objects (both one
-/// <c>GL.DrawElements</c> call), and the frames per second are printed as a Markdown table.
+/// <c>GL.DrawElements</c> call). Each way is measured twice: the full frame, and the vertex path alone
+/// (the same calls with rasterisation taken out, see <see cref="VertexPath"/>), because from about 100k
+/// triangles llvmpipe's fill work hides the difference the section is about. The cells are measured in
+/// interleaved rounds after a warm-up (<see cref="InterleavedRounds"/>) and printed as a Markdown table
+/// of medians with their spread, and the ratios to immediate mode.
 /// </summary>
 public static class BenchCommand
 {
     public enum Method { Immediate, VertexArrays, Vbo }
 
+    /// <summary>How rasterisation is taken out of a vertex-path frame.</summary>
+    public enum VertexPath
+    {
+        /// <summary>The full frame: everything drawn.</summary>
+        None,
+        /// <summary><c>GL.CullFace(FrontAndBack)</c>: every triangle is transformed, lit, assembled and then discarded.</summary>
+        Cull,
+        /// <summary>A 1×1 viewport: every triangle is transformed, lit and set up, but covers at most one pixel.</summary>
+        Viewport,
+    }
+
     public static readonly int[] DefaultTriangles = [10_000, 100_000, 1_000_000];
+    public static readonly string[] MethodNames = ["immediate mode", "vertex arrays", "VBO"];
 
     public static Command Create()
     {
         var triangles = new Option<int[]>("--triangles") { Description = "Mesh sizes in triangles (repeatable).", DefaultValueFactory = _ => DefaultTriangles };
-        var seconds = new Option<double>("--seconds") { Description = "Minimum time to draw each mesh with each method.", DefaultValueFactory = _ => 1.0 };
+        var seconds = new Option<double>("--seconds") { Description = "Time of one sample (one cell in one round).", DefaultValueFactory = _ => 0.25 };
+        var rounds = new Option<int>("--rounds") { Description = "Interleaved rounds after the warm-up; each cell is the median over them.", DefaultValueFactory = _ => 7 };
         var size = new Option<string>("--size") { Description = "Offscreen image size WxH.", DefaultValueFactory = _ => Program.DefaultSize };
-        var command = new Command("bench", "Frames per second of immediate mode, vertex arrays and VBOs on generated meshes (offscreen), as a table.")
-            { triangles, seconds, size };
-        command.SetAction(r => Run(r.GetValue(triangles) ?? DefaultTriangles, r.GetValue(seconds), Program.ParseSize(r.GetValue(size)!)));
+        var vertexPath = new Option<VertexPath[]>("--vertex-path")
+        {
+            Description = "How the vertex-path column takes rasterisation out: Cull (CullFace FrontAndBack) or Viewport (1x1); repeat for both, None for the full frame only.",
+            DefaultValueFactory = _ => [VertexPath.Cull],
+        };
+        var reverse = new Option<bool>("--reverse") { Description = "Measure the methods in reverse order in every round (to check that the order does not matter)." };
+        var chart = new Option<string?>("--chart") { Description = "Also draw the table as a bar chart into this PNG file." };
+        var command = new Command("bench", "Frames per second of immediate mode, vertex arrays and VBOs on generated meshes (offscreen), full frame and vertex path, as a table.")
+            { triangles, seconds, rounds, size, vertexPath, reverse, chart };
+        command.SetAction(r => Run(r.GetValue(triangles) ?? DefaultTriangles, r.GetValue(seconds), r.GetValue(rounds),
+            Program.ParseSize(r.GetValue(size)!), r.GetValue(vertexPath) ?? [VertexPath.Cull], r.GetValue(reverse), r.GetValue(chart)));
         return command;
     }
 
-    /// <exception cref="UserError">A mesh size or the time is out of range.</exception>
-    static int Run(int[] triangles, double seconds, (int Width, int Height) size)
+    /// <summary>One row of the table: a mesh size in one kind of frame, a result per method (in <see cref="Method"/> order).</summary>
+    public sealed record Row(int Triangles, VertexPath Frame, InterleavedRounds.Result[] Methods)
+    {
+        public double ArraysOverImmediate => InterleavedRounds.Ratio(Methods[1], Methods[0]);
+        public double VboOverImmediate => InterleavedRounds.Ratio(Methods[2], Methods[0]);
+    }
+
+    /// <exception cref="UserError">A mesh size, the time or the rounds are out of range.</exception>
+    static int Run(int[] triangles, double seconds, int rounds, (int Width, int Height) size, VertexPath[] vertexPaths, bool reverse, string? chart)
     {
         if (triangles.Length == 0) triangles = DefaultTriangles;
         foreach (var t in triangles)
             if (t < 2 || t > 20_000_000) throw new UserError($"--triangles {t} is outside 2..20000000");
-        if (!(seconds > 0 && seconds <= 600)) throw new UserError($"--seconds {seconds} is outside (0, 600]");
+        if (!(seconds > 0 && seconds <= 60)) throw new UserError($"--seconds {seconds.ToString(CultureInfo.InvariantCulture)} is outside (0, 60]");
+        if (rounds < 1 || rounds > 100) throw new UserError($"--rounds {rounds} is outside 1..100");
+        if (chart != null && !chart.EndsWith(".png", StringComparison.OrdinalIgnoreCase)) throw new UserError($"--chart {chart}: the chart is written as PNG, name it *.png");
+        var frames = new[] { VertexPath.None }.Concat(vertexPaths.Where(v => v != VertexPath.None)).Distinct().ToArray();
 
-        using var context = new OffscreenContext(size.Width, size.Height);
-        Console.WriteLine($"Renderer: {GL.GetString(StringName.Renderer)}; {size.Width}x{size.Height}; at least {seconds.ToString(CultureInfo.InvariantCulture)} s per cell");
-        Console.WriteLine();
-        Console.WriteLine("| triangles | immediate mode | vertex arrays | VBO |");
-        Console.WriteLine("|---:|---:|---:|---:|");
-        foreach (var t in triangles)
+        var rows = new List<Row>();
+        var statistics = new List<(int Triangles, VertexPath Frame, Method Method, BenchDrawer.Statistics Counts)>();
+        var clock = Stopwatch.StartNew();
+        var measurer = new InterleavedRounds(() => clock.Elapsed.TotalSeconds) { SecondsPerSample = seconds, Rounds = rounds };
+        string renderer;
+        using (var context = new OffscreenContext(size.Width, size.Height))
         {
-            var mesh = BenchMesh.Create(t);
-            var cells = Enum.GetValues<Method>().Select(m => Measure(mesh, m, seconds, size.Width, size.Height)).ToArray();
-            Console.WriteLine($"| {mesh.TriangleCount.ToString("N0", CultureInfo.InvariantCulture)} | {string.Join(" | ", cells.Select(Format))} |");
+            renderer = GL.GetString(StringName.Renderer);
+            Console.WriteLine($"Renderer: {renderer}; {size.Width}x{size.Height}; {Environment.ProcessorCount} CPUs; LP_NUM_THREADS={Environment.GetEnvironmentVariable("LP_NUM_THREADS") ?? "(default)"}");
+            Console.WriteLine($"Per mesh: warm-up rounds until no cell's rate moves more than {measurer.StableWithin:P0} (at most {measurer.MaxWarmupRounds}), " +
+                $"then {rounds} interleaved rounds of {seconds.ToString(CultureInfo.InvariantCulture)} s per cell, methods {(reverse ? "in reverse order" : "in table order")}.");
+            Console.WriteLine("Each cell: median fps over the rounds ± half their range. Ratios: median over the rounds of the ratio within a round.");
+            Console.WriteLine();
+            Console.WriteLine("| triangles | frame | immediate mode | vertex arrays | VBO | arrays/immediate | VBO/immediate |");
+            Console.WriteLine("|---:|---|---:|---:|---:|---:|---:|");
+            foreach (var t in triangles)
+            {
+                var mesh = BenchMesh.Create(t);
+                var methods = reverse ? Enum.GetValues<Method>().Reverse().ToArray() : Enum.GetValues<Method>();
+                var drawers = frames.SelectMany(f => methods.Select(m => new BenchDrawer(mesh, m, size.Width, size.Height, f))).ToList();
+                try
+                {
+                    foreach (var d in drawers) statistics.Add((mesh.TriangleCount, d.Pass, d.Method, d.Count()));
+                    var results = measurer.Measure(drawers.Select(d => new InterleavedRounds.Cell($"{d.Method} {d.Pass}", d.Draw)).ToList());
+                    GLCheck.ThrowIfError($"bench ({t} triangles)");
+                    string warmup = $"{measurer.WarmupRounds} warm-up rounds{(measurer.WarmupStable ? "" : ", still not stable")}";
+                    foreach (var frame in frames)
+                    {
+                        var cells = Enum.GetValues<Method>().Select(m => results[drawers.FindIndex(d => d.Method == m && d.Pass == frame)]).ToArray();
+                        var row = new Row(mesh.TriangleCount, frame, cells);
+                        rows.Add(row);
+                        Console.WriteLine($"| {mesh.TriangleCount.ToString("N0", CultureInfo.InvariantCulture)} | {FrameName(frame)} | " +
+                            $"{string.Join(" | ", cells.Select(Format))} | {Ratio(row.ArraysOverImmediate)} | {Ratio(row.VboOverImmediate)} |");
+                    }
+                    Console.Error.WriteLine($"bench: {mesh.TriangleCount} triangles: {warmup}");
+                }
+                finally
+                {
+                    foreach (var d in drawers) d.Dispose();
+                }
+            }
+        }
+        Console.WriteLine();
+        Console.WriteLine("Pipeline statistics of one frame (GL_ARB_pipeline_statistics_query): what each kind of frame still does.");
+        Console.WriteLine();
+        Console.WriteLine("| triangles | frame | method | vertices sent | vertices transformed | primitives clipped | fragments shaded |");
+        Console.WriteLine("|---:|---|---|---:|---:|---:|---:|");
+        foreach (var (t, frame, method, c) in statistics.OrderBy(s => s.Triangles).ThenBy(s => s.Frame).ThenBy(s => s.Method))
+            Console.WriteLine($"| {t.ToString("N0", CultureInfo.InvariantCulture)} | {FrameName(frame)} | {MethodNames[(int)method]} | " +
+                string.Join(" | ", new[] { c.VerticesSubmitted, c.VertexShaderInvocations, c.ClippingInputPrimitives, c.FragmentShaderInvocations }
+                    .Select(n => n.ToString("N0", CultureInfo.InvariantCulture))) + " |");
+        if (chart != null)
+        {
+            BenchChart.Write(chart, rows, $"{renderer}, {size.Width}x{size.Height}");
+            Console.WriteLine();
+            Console.WriteLine($"Chart: {chart}");
         }
         return 0;
     }
 
-    static string Format(double fps) =>
-        fps >= 100 ? fps.ToString("0", CultureInfo.InvariantCulture) + " fps" : fps.ToString("0.0", CultureInfo.InvariantCulture) + " fps";
-
-    /// <summary>Frames per second of <paramref name="method"/> over at least <paramref name="seconds"/> and 3 frames.
-    /// Each frame ends in <c>GL.Finish</c>, so the time is the drawing's, not just the queuing's.</summary>
-    public static double Measure(BenchMesh mesh, Method method, double seconds, int width, int height)
+    public static string FrameName(VertexPath frame) => frame switch
     {
-        using var drawer = new BenchDrawer(mesh, method, width, height);
-        drawer.Frame(); // warm-up: first-use costs (state validation, buffer residency) stay out of the time
-        GLCheck.ThrowIfError($"bench warm-up ({method})");
-        var clock = Stopwatch.StartNew();
-        int frames = 0;
-        while (frames < 3 || clock.Elapsed.TotalSeconds < seconds)
-        {
-            drawer.Frame();
-            frames++;
-        }
-        clock.Stop();
-        GLCheck.ThrowIfError($"bench ({method})");
-        return frames / clock.Elapsed.TotalSeconds;
+        VertexPath.None => "full frame",
+        VertexPath.Cull => "vertex path (culled)",
+        _ => "vertex path (1x1 viewport)",
+    };
+
+    static string Ratio(double ratio) => ratio.ToString("0.00", CultureInfo.InvariantCulture) + "×";
+
+    static string Format(InterleavedRounds.Result r) => $"{FormatFps(r.Median)} ±{(r.Spread * 100).ToString("0", CultureInfo.InvariantCulture)}%";
+
+    public static string FormatFps(double fps) =>
+        fps >= 100 ? fps.ToString("0", CultureInfo.InvariantCulture) : fps.ToString("0.0", CultureInfo.InvariantCulture);
+
+    /// <summary>The pipeline statistics of one frame of <paramref name="method"/> in a fresh context.</summary>
+    public static BenchDrawer.Statistics CountOnce(BenchMesh mesh, Method method, int width, int height, VertexPath frame = VertexPath.None)
+    {
+        using var context = new OffscreenContext(width, height);
+        using var drawer = new BenchDrawer(mesh, method, width, height, frame);
+        var counts = drawer.Count();
+        GLCheck.ThrowIfError($"bench statistics ({method})");
+        return counts;
     }
 
     /// <summary>One frame of <paramref name="method"/> into a fresh <paramref name="width"/>×<paramref name="height"/> context, read back.</summary>
-    public static RgbaImage RenderOnce(BenchMesh mesh, Method method, int width, int height)
+    public static RgbaImage RenderOnce(BenchMesh mesh, Method method, int width, int height, VertexPath frame = VertexPath.None)
     {
         using var context = new OffscreenContext(width, height);
-        using var drawer = new BenchDrawer(mesh, method, width, height);
-        drawer.Frame();
+        using var drawer = new BenchDrawer(mesh, method, width, height, frame);
+        drawer.Draw();
         GLCheck.ThrowIfError($"bench frame ({method})");
         return context.ReadPixels();
     }
@@ -136,24 +219,22 @@ public sealed class BenchMesh
     }
 }
 
-/// <summary>Draws a <see cref="BenchMesh"/> one way into the current context; owns the buffers of the VBO way.</summary>
-sealed class BenchDrawer : IDisposable
+/// <summary>
+/// Draws a <see cref="BenchMesh"/> one way into the current context; owns the buffers of the VBO way. Several
+/// drawers share one context and are interleaved, so every frame sets the state it depends on.
+/// </summary>
+public sealed class BenchDrawer : IDisposable
 {
     readonly BenchMesh mesh;
-    readonly BenchCommand.Method method;
+    readonly int width, height;
     int vertexBuffer = -1, indexBuffer = -1;
 
-    public BenchDrawer(BenchMesh mesh, BenchCommand.Method method, int width, int height)
+    public BenchCommand.Method Method { get; }
+    public BenchCommand.VertexPath Pass { get; }
+
+    public BenchDrawer(BenchMesh mesh, BenchCommand.Method method, int width, int height, BenchCommand.VertexPath pass = BenchCommand.VertexPath.None)
     {
-        (this.mesh, this.method) = (mesh, method);
-        // Orthographic identity matrices: the dome fills the view whatever its size, so every method
-        // rasterises the same pixels and only the way the vertices are sent differs.
-        GL.Viewport(0, 0, width, height);
-        GL.Enable(EnableCap.DepthTest);
-        GL.Enable(EnableCap.CullFace);
-        GL.Enable(EnableCap.Lighting);
-        GL.Enable(EnableCap.Light0);
-        GL.Light(LightName.Light0, LightParameter.Position, new float[] { 0.3f, 0.5f, 1.0f, 0.0f });
+        (this.mesh, Method, this.width, this.height, Pass) = (mesh, method, width, height, pass);
         if (method != BenchCommand.Method.Vbo) return;
         float[] data = [.. mesh.Positions, .. mesh.Normals];
         vertexBuffer = GL.GenBuffer();
@@ -166,11 +247,21 @@ sealed class BenchDrawer : IDisposable
         GL.BindBuffer(BufferTarget.ElementArrayBuffer, 0);
     }
 
-    public unsafe void Frame()
+    /// <summary>One frame, ended by <c>GL.Finish</c> so that the time is the drawing's, not just the queuing's.</summary>
+    public unsafe void Draw()
     {
+        // Orthographic identity matrices: the dome fills the view whatever its size, so every method
+        // rasterises the same pixels and only the way the vertices are sent differs.
+        GL.Viewport(0, 0, Pass == BenchCommand.VertexPath.Viewport ? 1 : width, Pass == BenchCommand.VertexPath.Viewport ? 1 : height);
+        GL.Enable(EnableCap.DepthTest);
+        GL.Enable(EnableCap.CullFace);
+        GL.CullFace(Pass == BenchCommand.VertexPath.Cull ? CullFaceMode.FrontAndBack : CullFaceMode.Back);
+        GL.Enable(EnableCap.Lighting);
+        GL.Enable(EnableCap.Light0);
+        GL.Light(LightName.Light0, LightParameter.Position, new float[] { 0.3f, 0.5f, 1.0f, 0.0f });
         GL.ClearColor(0.37f, 0.62f, 0.63f, 1);
         GL.Clear(ClearBufferMask.ColorBufferBit | ClearBufferMask.DepthBufferBit);
-        switch (method)
+        switch (Method)
         {
             case BenchCommand.Method.Immediate:
                 var p = mesh.Positions;
@@ -194,6 +285,7 @@ sealed class BenchDrawer : IDisposable
                     GL.VertexPointer(3, VertexPointerType.Float, 0, (IntPtr)positions);
                     GL.NormalPointer(NormalPointerType.Float, 0, (IntPtr)normals);
                     GL.DrawElements(PrimitiveType.Triangles, mesh.Indices.Length, DrawElementsType.UnsignedInt, (IntPtr)indices);
+                    GL.Finish(); // the arrays stay pinned until the driver has read them (book 1.10.1.4)
                 }
                 GL.DisableClientState(ArrayCap.NormalArray);
                 GL.DisableClientState(ArrayCap.VertexArray);
@@ -213,6 +305,26 @@ sealed class BenchDrawer : IDisposable
                 break;
         }
         GL.Finish();
+    }
+
+    /// <summary>What one frame costs each stage of the pipeline (GL_ARB_pipeline_statistics_query).</summary>
+    public sealed record Statistics(long VerticesSubmitted, long VertexShaderInvocations, long ClippingInputPrimitives, long FragmentShaderInvocations);
+
+    // GL_ARB_pipeline_statistics_query's targets (OpenTK 2.0's QueryTarget has no names for them).
+    static readonly QueryTarget[] StatisticsTargets = [(QueryTarget)0x82EE, (QueryTarget)0x82F0, (QueryTarget)0x82F6, (QueryTarget)0x82F4];
+
+    /// <summary>One frame, counted by the driver: how many vertices were sent and transformed, how many primitives
+    /// reached clipping and how many fragments were shaded. This is what tells whether a vertex-path frame still
+    /// does all the vertex work and none of the fill work.</summary>
+    public Statistics Count()
+    {
+        var ids = StatisticsTargets.Select(_ => GL.GenQuery()).ToArray();
+        for (int q = 0; q < ids.Length; q++) GL.BeginQuery(StatisticsTargets[q], ids[q]);
+        Draw();
+        foreach (var target in StatisticsTargets) GL.EndQuery(target);
+        var counts = ids.Select(id => { GL.GetQueryObject(id, GetQueryObjectParam.QueryResult, out long n); return n; }).ToArray();
+        foreach (var id in ids) GL.DeleteQuery(id);
+        return new Statistics(counts[0], counts[1], counts[2], counts[3]);
     }
 
     public void Dispose()

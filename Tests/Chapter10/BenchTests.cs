@@ -38,15 +38,58 @@ public class BenchTests
     }
 
     [Test]
-    public void The_command_prints_a_table_row_per_size()
+    public void The_command_prints_both_frames_with_ratios_statistics_and_a_chart()
     {
-        var result = Cli.Run("bench", "--triangles", "200", "--triangles", "2000", "--seconds", "0.01", "--size", "32x32");
+        string chart = Path.Combine(TestContext.CurrentContext.WorkDirectory, "bench-chart.png");
+        File.Delete(chart);
+        var result = Cli.Run("bench", "--triangles", "200", "--triangles", "2000", "--seconds", "0.005", "--rounds", "2",
+            "--size", "32x32", "--chart", chart);
         Assert.That(result.ExitCode, Is.EqualTo(0), result.Stderr);
         var rows = result.Stdout.Split('\n').Where(l => l.StartsWith("| ")).ToList();
-        Assert.That(rows, Has.Count.EqualTo(3));
-        Assert.That(rows[0], Is.EqualTo("| triangles | immediate mode | vertex arrays | VBO |"));
-        Assert.That(rows[1], Does.StartWith("| 200 | ").And.Match(@"^\| 200 \| [0-9.]+ fps \| [0-9.]+ fps \| [0-9.]+ fps \|$"));
-        Assert.That(rows[2], Does.StartWith("| 2,000 | "));
+        const string Cell = @"[0-9.]+ ±[0-9]+%";
+        Assert.Multiple(() =>
+        {
+            Assert.That(rows[0], Is.EqualTo("| triangles | frame | immediate mode | vertex arrays | VBO | arrays/immediate | VBO/immediate |"));
+            Assert.That(rows[1], Does.Match($@"^\| 200 \| full frame \| {Cell} \| {Cell} \| {Cell} \| [0-9.]+× \| [0-9.]+× \|$"));
+            Assert.That(rows[2], Does.StartWith("| 200 | vertex path (culled) | "));
+            Assert.That(rows[3], Does.StartWith("| 2,000 | full frame | "));
+            Assert.That(rows[4], Does.StartWith("| 2,000 | vertex path (culled) | "));
+            Assert.That(rows, Has.Some.EqualTo("| 2,000 | vertex path (culled) | VBO | 6,000 | " +
+                $"{BenchCommand.CountOnce(BenchMesh.Create(2_000), BenchCommand.Method.Vbo, 32, 32).VertexShaderInvocations:N0} | 2,000 | 0 |"));
+        });
+        var image = Png.Read(chart);
+        Assert.That((image.Width, image.Height), Is.EqualTo((BenchChart.Width, BenchChart.Height)));
+        Assert.That(image.Pixels.Chunk(4).Count(p => p[2] > 150 && p[0] < 80), Is.GreaterThan(100), "the VBO bars (blue) are drawn");
+    }
+
+    /// <summary>
+    /// What the vertex-path frame is for: every method still sends and transforms the same vertices as in the
+    /// full frame, but with both faces culled no fragment is shaded; a 1x1 viewport still rasterises a little.
+    /// </summary>
+    [Test]
+    public void The_culled_frame_keeps_the_vertex_work_and_drops_the_fill_work()
+    {
+        var mesh = BenchMesh.Create(2_000);
+        foreach (var method in Enum.GetValues<BenchCommand.Method>())
+        {
+            var full = BenchCommand.CountOnce(mesh, method, 64, 48);
+            var culled = BenchCommand.CountOnce(mesh, method, 64, 48, BenchCommand.VertexPath.Cull);
+            var tiny = BenchCommand.CountOnce(mesh, method, 64, 48, BenchCommand.VertexPath.Viewport);
+            Assert.Multiple(() =>
+            {
+                Assert.That(full.VerticesSubmitted, Is.EqualTo(6_000), $"{method}: 3 corners per triangle");
+                Assert.That(culled with { FragmentShaderInvocations = 0 }, Is.EqualTo(full with { FragmentShaderInvocations = 0 }), $"{method}: same vertex work");
+                Assert.That(full.FragmentShaderInvocations, Is.GreaterThanOrEqualTo(64 * 48), $"{method}: the dome fills the frame");
+                Assert.That(culled.FragmentShaderInvocations, Is.Zero, $"{method}: culled, nothing rasterised");
+                Assert.That(tiny.FragmentShaderInvocations, Is.InRange(1, 64), $"{method}: 1x1 viewport, one pixel's block");
+            });
+            if (method == BenchCommand.Method.Immediate)
+                Assert.That(full.VertexShaderInvocations, Is.EqualTo(6_000), "immediate mode transforms every corner");
+            else
+                Assert.That(full.VertexShaderInvocations, Is.LessThan(6_000 / 2), $"{method}: indexed, shared vertices transformed once per batch");
+        }
+        Assert.That(BenchCommand.RenderOnce(mesh, BenchCommand.Method.Vbo, 8, 8, BenchCommand.VertexPath.Cull).Pixels.Chunk(4).Select(p => (p[0], p[1], p[2])).Distinct().Count(),
+            Is.EqualTo(1), "a culled frame shows only the clear colour");
     }
 
     [Test]
