@@ -19,6 +19,7 @@ public static class Assets
         ("ui_atlas.png", Png.Encode(UiAtlas())),
         ("snow.png", Png.Encode(Snowflake())),
         ("checker.png", EncodeRgb(Checker())),
+        .. SurfaceAssets.All().Select(a => (a.Name, a.Alpha ? Png.Encode(a.Image) : EncodeRgb(a.Image))),
     ];
 
     // The book's atlas rectangles (X, Y, W, H), top-left origin.

@@ -1,0 +1,24 @@
+using GameFramework;
+using OpenTK.Input;
+
+namespace GameApplication.Chapters.C11_AdvancedTopics;
+
+/// <summary>Section 1.11, part 1: the surface techniques (terrain, multitexture, sub-textures, billboards,
+/// normal, specular and ambient-occlusion maps, fire and rain particles).</summary>
+public static class SurfaceScenes
+{
+    public static IEnumerable<SceneInfo> All =>
+    [
+        new("terrain-multitexture", "1.11.1", "Multi-Texturing", "Grass and dirt mixed by a mask on four texture units", () => new TerrainMultitexture(), [0, 60, 150],
+            "The terrain with GL_COMBINE stages: the mask's alpha, grass, dirt INTERPOLATEd by the mask, then MODULATE by the lighting; frame 60 is grass only (key 1), 150 the mix again (key 3) after dirt only (key 2).",
+            Keys: "1: grass only, 2: dirt only, 3: grass and dirt mixed by the mask",
+            Script: new InputScript().Hold(Key.Number1, 30, 31).Hold(Key.Number2, 90, 91).Hold(Key.Number3, 120, 121),
+            MustDiffer:
+            [
+                new(0, "terrain", 0, "the mask mixes dirt into the single-texture grass terrain"),
+                new(60, "terrain-multitexture", 0, "grass only (key 1) loses the dirt path"),
+            ]),
+        new("terrain", "1.11.15", "Terrains", "A lit terrain from a height map", () => new Terrain(), [0, 240],
+            "A 64x64 grid whose heights come from Assets/heightmap.png (white = high), lit per vertex with normals from the heights, one tiled grass texture; the camera flies round it."),
+    ];
+}
