@@ -113,7 +113,7 @@ public sealed class AmbientOcclusion(bool occlusion = true) : Game
             GL.Translate(box.X + box.W / 2f, box.H / 2f, box.Z + box.D / 2f);
             GL.Scale(box.W / 2f, box.H / 2f, box.D / 2f); // the unit cube spans -1..1
             GL.Enable(EnableCap.Normalize); // scaled normals
-            Primitives.DrawCube();
+            Primitives.Cube();
             GL.Disable(EnableCap.Normalize);
             GL.PopMatrix();
         }
