@@ -1,0 +1,94 @@
+using GameApplication.Chapters.C11_AdvancedTopics;
+using GameFramework.Imaging;
+using Tests.Support;
+using static Tests.Chapter11.SurfacesProbe;
+
+namespace Tests.Chapter11;
+
+/// <summary>
+/// 1.11.2 Sub Textures and 1.11.3 Billboarding: the sub-rectangle upload holds the cab's texels, the
+/// TexSubImage2D region changes between frames and nothing else does; billboards keep their on-screen shape
+/// as the camera orbits while a fixed quad's changes.
+/// </summary>
+public sealed class SurfacesSpriteTests
+{
+    const int W = 400, H = 300;
+
+    [Test]
+    public void The_cab_panel_is_the_cabs_rectangle_of_the_picture()
+    {
+        var image = TestRender.Frame("sub-textures", 0, W, H);
+        var taxi = Asset("crazy_taxi.png");
+        var (left, top, size) = SubTextures.Panel(1, W, H);
+        var cab = SubTextures.Cab;
+        int probes = 0, bad = 0;
+        for (int y = (int)top + 1; y < top + size - 1; y += 2)
+            for (int x = (int)left + 1; x < left + size - 1; x += 2)
+            {
+                int tx = cab.X + (int)((x + 0.5f - left) / size * cab.W), ty = cab.Y + (int)((y + 0.5f - top) / size * cab.H);
+                probes++;
+                if (Delta(image[x, y], taxi[tx, ty]) > 0) bad++;
+            }
+        Assert.That(bad, Is.LessThan(probes / 50), $"{bad} of {probes} pixels are not the cab's texel (Nearest)");
+    }
+
+    [Test]
+    public void Only_the_TexSubImage2D_region_changes_between_frames()
+    {
+        var first = TestRender.Frame("sub-textures", 0, W, H);
+        var later = TestRender.Frame("sub-textures", 40, W, H);
+        var (left, top, size) = SubTextures.Panel(2, W, H);
+        var live = SubTextures.Live;
+        float k = size / 256f;
+        int inside = 0, changedInside = 0, changedOutside = 0;
+        for (int y = 0; y < H; y++)
+            for (int x = 0; x < W; x++)
+            {
+                bool changed = Delta(first[x, y], later[x, y]) > 0;
+                float tx = (x + 0.5f - left) / k, ty = (y + 0.5f - top) / k;
+                bool inRegion = tx >= live.X && tx < live.X + live.W && ty >= live.Y && ty < live.Y + live.H && x >= left && y >= top;
+                if (inRegion) { inside++; if (changed) changedInside++; }
+                else if (changed) changedOutside++;
+            }
+        Assert.That(changedInside, Is.GreaterThan(inside / 5), $"{changedInside} of {inside} pixels of the region changed");
+        Assert.That(changedOutside, Is.Zero, "pixels outside the region changed");
+    }
+
+    /// <summary>Bounding box (width, height) of a colour and how much of the box it fills.</summary>
+    static (int W, int H, double Fill) Shape(RgbaImage image, (int R, int G, int B) colour)
+    {
+        int minX = int.MaxValue, minY = int.MaxValue, maxX = -1, maxY = -1, count = 0;
+        for (int y = 0; y < image.Height; y++)
+            for (int x = 0; x < image.Width; x++)
+            {
+                var p = image[x, y];
+                if (p.R != colour.R || p.G != colour.G || p.B != colour.B) continue;
+                count++;
+                (minX, maxX, minY, maxY) = (Math.Min(minX, x), Math.Max(maxX, x), Math.Min(minY, y), Math.Max(maxY, y));
+            }
+        Assert.That(count, Is.GreaterThan(100), $"colour {colour} is on screen");
+        int w = maxX - minX + 1, h = maxY - minY + 1;
+        return (w, h, count / (double)(w * h));
+    }
+
+    [Test]
+    public void Billboards_keep_their_screen_shape_as_the_camera_orbits_and_a_fixed_quad_does_not()
+    {
+        var frames = new[] { 0, 90, 180 }.Select(f => TestRender.Frame(() => new Billboards(probe: true), f, W, H)).ToList();
+        var spherical = frames.Select(f => Shape(f, (255, 255, 0))).ToList();
+        var cylindrical = frames.Select(f => Shape(f, (255, 0, 0))).ToList();
+        var fixedQuad = frames.Select(f => Shape(f, (0, 0, 255))).ToList();
+        double Ratio(IEnumerable<(int W, int H, double Fill)> shapes) =>
+            shapes.Max(s => s.H / (double)s.W) / shapes.Min(s => s.H / (double)s.W);
+        Assert.Multiple(() =>
+        {
+            foreach (var s in spherical)
+            {
+                Assert.That(s.Fill, Is.GreaterThan(0.95), $"the spherical billboard is a screen-aligned rectangle (a cylindrical one seen from above is a trapezoid, under 90 %): fills {s.Fill:P1} of its box");
+                Assert.That(s.H / (double)s.W, Is.EqualTo(1.0).Within(0.04), "and a square quad stays square on screen");
+            }
+            Assert.That(Ratio(cylindrical), Is.LessThan(1.12), $"the cylindrical billboard keeps its shape (within perspective): {string.Join(", ", cylindrical)}");
+            Assert.That(Ratio(fixedQuad), Is.GreaterThan(1.4), $"the fixed quad's shape changes as it is seen from the side: {string.Join(", ", fixedQuad)}");
+        });
+    }
+}
