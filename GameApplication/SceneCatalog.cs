@@ -17,6 +17,7 @@ public static class SceneCatalog
             .Concat(Chapters.C08_TextureMapping.Scenes.All)
             .Concat(Chapters.C09_Particles.Scenes.All)
             .Concat(Chapters.C10_Optimization.Scenes.All)
+            .Concat(Chapters.C11_AdvancedTopics.ShadowScenes.All)
             .ToList();
         var duplicate = all.GroupBy(s => s.Id).FirstOrDefault(g => g.Count() > 1);
         if (duplicate != null) throw new InvalidOperationException($"scene id '{duplicate.Key}' is used twice");

@@ -1,0 +1,39 @@
+using GameFramework;
+
+namespace GameApplication.Chapters.C11_AdvancedTopics;
+
+/// <summary>Section 1.11, part 2: outlines, shadows, reflections and motion blur.</summary>
+public static class ShadowScenes
+{
+    public static IEnumerable<SceneInfo> All =>
+    [
+        new("planar-shadows", "1.11.8", "Planar Shadows", "Projected shadow with the stencil buffer", () => new PlanarShadows(), [0, 60, 150],
+            "The shadow matrix (P·L)I − L⊗P flattens the head and the pillar onto the floor, drawn black at 50% only where the floor's stencil is 1 and only once; the light circles.",
+            Keys: "S stencil on/off",
+            MustDiffer: [new(150, "planar-shadows-unstencilled", 150, "without the stencil the shadow blends twice and spills off the floor")]),
+        new("planar-shadows-unstencilled", "1.11.8", "Planar Shadows", "Projected shadow without the stencil", () => new PlanarShadows(useStencil: false), [150],
+            "The same shadow without the stencil test: darker where flattened triangles overlap, and hanging in the air past the floor's edge.",
+            Keys: "S stencil on/off"),
+        new("shadow-volumes", "1.11.9", "Stencyl Shadows", "Shadow volumes, z-fail", () => new ShadowVolumes(), [0, 240],
+            "The silhouette from the light extruded to infinity and counted in the stencil buffer behind the visible surfaces (z-fail, wrapping); lit only where the count is 0. The head shadows itself, the floor and the pillar; at frame 240 the camera stands in its shadow.",
+            Keys: "Z z-fail/z-pass",
+            MustDiffer: [new(240, "shadow-volumes-zpass", 240, "z-pass miscounts when the camera is inside a volume")]),
+        new("shadow-volumes-zpass", "1.11.9", "Stencyl Shadows", "Shadow volumes, z-pass inside a shadow", () => new ShadowVolumes(zFail: false), [0, 240],
+            "The same volumes counted in front of the surfaces (z-pass): right from outside (frame 0), inverted once the near plane cuts the volume around the camera (frame 240).",
+            Keys: "Z z-fail/z-pass",
+            SameAs: null),
+        new("shadow-mapping", "1.11.10", "Shadow Mapping", "Depth texture from the light, ARB_shadow compare", () => new ShadowMapping(), [0, 240],
+            "The light's depth buffer copied into a depth texture, projected with eye-linear TexGen and the texture matrix; ARB_shadow marks a pixel shadowed when it is farther from the light than the stored depth. Polygon offset keeps lit surfaces from shadowing themselves.",
+            Keys: ShadowMapKeys,
+            MustDiffer: [new(0, "shadow-mapping-acne", 0, "without polygon offset lit surfaces shadow themselves in stripes (acne)"),
+                         new(0, "shadow-mapping-low-res", 0, "a 64×64 map makes the shadow's edges jagged")]),
+        new("shadow-mapping-acne", "1.11.10", "Shadow Mapping", "Shadow acne without polygon offset", () => new ShadowMapping(polygonOffset: false), [0],
+            "The same map without polygon offset: every lit surface is compared with its own rounded depth and shadows itself in stripes and moiré.",
+            Keys: ShadowMapKeys),
+        new("shadow-mapping-low-res", "1.11.10", "Shadow Mapping", "A 64×64 shadow map", () => new ShadowMapping(mapSize: 64), [0],
+            "The aliasing the book warns about: with a 64×64 map each texel covers a large patch of floor and the shadow's edge is a staircase.",
+            Keys: ShadowMapKeys),
+    ];
+
+    const string ShadowMapKeys = "O polygon offset on/off, R map size 512/128/64";
+}
