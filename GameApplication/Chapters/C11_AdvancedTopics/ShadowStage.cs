@@ -104,7 +104,7 @@ public sealed class ShadowStage
         GL.PushMatrix();
         GL.MultMatrix(PillarModel.OpenGL);
         if (ownColours) GL.Color3(0.35f, 0.5f, 0.95f);
-        Primitives.DrawCube();
+        Primitives.Cube();
         GL.PopMatrix();
     }
 
