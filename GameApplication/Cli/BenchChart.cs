@@ -22,8 +22,8 @@ public static class BenchChart
     {
         var image = Draw(rows, subtitle);
         try { Png.Write(path, image); }
-        catch (IOException e) { throw new GameFramework.UserError($"--chart {path}: {e.Message}"); }
-        catch (UnauthorizedAccessException e) { throw new GameFramework.UserError($"--chart {path}: {e.Message}"); }
+        catch (IOException e) { throw new UserError($"--chart {path}: {e.Message}"); }
+        catch (UnauthorizedAccessException e) { throw new UserError($"--chart {path}: {e.Message}"); }
     }
 
     public static RgbaImage Draw(IReadOnlyList<BenchCommand.Row> rows, string subtitle)
