@@ -16,11 +16,12 @@ public static class OffscreenHost
     {
         var wanted = frames.Distinct().Order().ToArray();
         if (wanted.Length == 0) throw new ArgumentException("no frames to render", nameof(frames));
-        if (wanted[0] < 0) throw new UserError($"frame {wanted[0]} is negative: frames count updates from 0");
+        if (wanted[0] < 0) throw new ArgumentOutOfRangeException(nameof(frames), $"frame {wanted[0]} is negative: frames count updates from 0");
         script ??= InputScript.None;
 
         using var context = new OffscreenContext(width, height);
         var driver = new SceneDriver(create());
+        var loop = new FixedStepLoop(driver);
         var result = new List<(int, RgbaImage)>();
         driver.Start(width, height);
         GLCheck.ThrowIfError("Initialize and Resize");
@@ -28,7 +29,7 @@ public static class OffscreenHost
         {
             for (int frame = 0, next = 0; next < wanted.Length; frame++)
             {
-                if (frame > 0) driver.Update(SceneDriver.FixedTimestep, script.FrameAt(frame));
+                if (frame > 0) loop.Step(script.FrameAt(frame));
                 bool isWanted = frame == wanted[next];
                 if (!isWanted && !everyFrame) continue;
                 driver.Render();

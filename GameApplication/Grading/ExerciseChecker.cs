@@ -1,0 +1,137 @@
+using System.Diagnostics;
+using System.Globalization;
+using System.Reflection;
+using GameApplication.Cli;
+using GameFramework;
+using GameFramework.Hosting;
+using GameFramework.Imaging;
+
+namespace GameApplication.Grading;
+
+/// <summary>One golden frame of an exercise: the student's render (none when it failed), the reference's, their diff.</summary>
+public sealed record FrameComparison(int Frame, RgbaImage? Student, RgbaImage? Reference, DiffResult? Diff);
+
+/// <summary>The verdict on one exercise.</summary>
+/// <param name="Failure">Why the student's scene could not be compared (threw, GL error, timed out, missing); null when it rendered.</param>
+public sealed record ExerciseResult(SceneInfo Exercise, string StudentName, bool Passed, string? Failure, IReadOnlyList<FrameComparison> Frames)
+{
+    /// <summary>Fraction of pixels, over all frames, within the channel tolerance; 0 when nothing was compared.</summary>
+    public double MatchingFraction
+    {
+        get
+        {
+            var diffs = Frames.Where(f => f.Diff != null).Select(f => f.Diff!).ToList();
+            long total = diffs.Sum(d => (long)d.TotalPixels);
+            return total == 0 || Failure != null ? 0 : 1 - diffs.Sum(d => (long)d.DifferingPixels) / (double)total;
+        }
+    }
+
+    /// <summary>"98.750%": three decimals, a point whatever the machine's locale.</summary>
+    public static string Percent(double fraction) => (fraction * 100).ToString("0.000", CultureInfo.InvariantCulture) + "%";
+
+    /// <summary>The largest channel difference over all frames (255 when nothing was compared).</summary>
+    public int WorstDelta => Failure != null || Frames.All(f => f.Diff == null) ? 255 : Frames.Where(f => f.Diff != null).Max(f => f.Diff!.WorstDelta);
+
+    /// <summary>"98.750% matching, worst delta 255 at (120,40) in frame 30", or the failure.</summary>
+    public string Describe()
+    {
+        if (Failure != null) return Failure;
+        var worst = Frames.Where(f => f.Diff != null).MaxBy(f => f.Diff!.WorstDelta)!;
+        string where = worst.Diff!.WorstDelta == 0 ? "" : $" at ({worst.Diff.WorstX},{worst.Diff.WorstY}) in frame {worst.Frame}";
+        string sizes = Frames.Select(f => f.Diff!.SizeMismatch).FirstOrDefault(s => s != null) is { } mismatch ? $"; {mismatch}" : "";
+        return $"{Percent(MatchingFraction)} matching, worst delta {WorstDelta}{where}{sizes}";
+    }
+}
+
+/// <summary>
+/// Judges a student's frames of an exercise against a fresh render of the reference at the same golden frames,
+/// with the reference's input script (never against files on disk, which may be stale). The student's frames come
+/// from a process of their own (<see cref="StudentProcesses"/>); the reference, our own code, renders here on a
+/// thread of its own with its own OSMesa context.
+/// </summary>
+public static class ExerciseChecker
+{
+    public const int Width = 800, Height = 600;
+
+    /// <summary>The verdict on a student's frames held against the reference's (both rendered at the exercise's golden frames).</summary>
+    public static ExerciseResult Judge(SceneInfo exercise, string studentName, RenderOutcome reference, RenderOutcome student,
+        int channelTolerance = ImageDiff.DefaultChannelTolerance, double maxFraction = ImageDiff.DefaultMaxFraction)
+    {
+        var frames = exercise.GoldenFrames.Distinct().Order().ToArray();
+        if (reference.Failure != null)
+            return new(exercise, studentName, false, $"the reference scene itself failed: {reference.Failure}", []);
+        if (student.Failure != null || student.Images == null)
+            return new(exercise, studentName, false, student.Failure ?? "no frames", Frames(frames, reference.Images, null));
+
+        var compared = Frames(frames, reference.Images, student.Images)
+            .Select(f => f with { Diff = ImageDiff.Compare(f.Reference!, f.Student!, channelTolerance) }).ToList();
+        bool passed = compared.All(f => ImageDiff.Passes(f.Diff!, maxFraction));
+        return new(exercise, studentName, passed, null, compared);
+    }
+
+    static List<FrameComparison> Frames(int[] frames, IReadOnlyList<(int Frame, RgbaImage Image)>? reference, IReadOnlyList<(int Frame, RgbaImage Image)>? student) =>
+        frames.Select(n => new FrameComparison(n,
+            student?.First(s => s.Frame == n).Image, reference?.First(r => r.Frame == n).Image, null)).ToList();
+
+    /// <summary>The frames, or why there are none.</summary>
+    public sealed record RenderOutcome(IReadOnlyList<(int Frame, RgbaImage Image)>? Images, string? Failure);
+
+    /// <summary>
+    /// Renders one of our own scenes (a reference, a gallery card) on a new background thread (an OSMesa context is
+    /// current on one thread only, so the thread makes its own) and waits at most <paramref name="timeout"/>. A
+    /// thread that does not finish is left behind; being a background thread, it does not keep the process alive.
+    /// A student's code never runs here: it could not be stopped (see <see cref="StudentProcesses"/>).
+    /// </summary>
+    /// <exception cref="DllNotFoundException">The machine cannot render at all (no libOSMesa): no exercise can be checked.</exception>
+    public static RenderOutcome RenderOnOwnThread(Func<Game> create, int[] frames, InputScript? script, TimeSpan timeout)
+    {
+        IReadOnlyList<(int, RgbaImage)>? images = null;
+        Exception? error = null;
+        var thread = new Thread(() =>
+        {
+            try { images = OffscreenHost.Render(create, frames, Width, Height, script); }
+            catch (Exception e) { error = e; } // handed to the checking thread below
+        }) { IsBackground = true, Name = "scene render" };
+        thread.Start();
+        if (!thread.Join(timeout))
+            return new(null, $"timed out: no result after {timeout.TotalSeconds.ToString("0.###", CultureInfo.InvariantCulture)} s (a loop that never ends in Initialize, Update or Render?)");
+        // No libOSMesa or no context: the machine cannot render at all, so no exercise can be checked.
+        if (error is DllNotFoundException or EntryPointNotFoundException or OffscreenUnavailableException) throw error;
+        return error == null ? new(images, null) : new(null, Explain(error, null));
+    }
+
+    /// <summary>
+    /// "threw InvalidOperationException: message (in MyScene.Update, MyScene.cs:12)": the exception a scene threw,
+    /// located at the first frame of <paramref name="code"/> (the student's assembly) rather than at the runtime
+    /// helper that raised it; without <paramref name="code"/>, at the first frame outside the runtime and the framework.
+    /// </summary>
+    public static string Explain(Exception e, Assembly? code)
+    {
+        while (e is TargetInvocationException or TypeInitializationException && e.InnerException != null) e = e.InnerException;
+        if (e is GLErrorException) return ExitCodes.OneLine(e.Message);
+        string located = Locate(e, code) is { } where ? $" (in {where})" : "";
+        if (e is OutOfMemoryException)
+            return $"ran out of memory: threw OutOfMemoryException{located} (allocating without end?)";
+        return $"threw {e.GetType().Name}: {ExitCodes.OneLine(e.Message)}{located}";
+    }
+
+    static string? Locate(Exception e, Assembly? code)
+    {
+        foreach (var frame in new StackTrace(e, fNeedFileInfo: true).GetFrames())
+        {
+            if (frame.GetMethod() is not { DeclaringType: { } type } method) continue;
+            bool ours = code != null ? type.Assembly == code : !IsFramework(type.Assembly);
+            if (!ours) continue;
+            // A lambda or local function lives in a compiler-made nested class: name the class it was written in.
+            var declared = type;
+            while (declared.DeclaringType != null && declared.Name.StartsWith('<')) declared = declared.DeclaringType;
+            string file = frame.GetFileName() is { Length: > 0 } name ? $", {Path.GetFileName(name)}:{frame.GetFileLineNumber().ToString(CultureInfo.InvariantCulture)}" : "";
+            return $"{declared.Name}.{method.Name}{file}";
+        }
+        return e.TargetSite is { } site ? $"{site.DeclaringType?.Name}.{site.Name}" : null;
+    }
+
+    static bool IsFramework(Assembly assembly) =>
+        assembly.GetName().Name is { } name && (name.StartsWith("System", StringComparison.Ordinal) || name.StartsWith("Microsoft", StringComparison.Ordinal)
+            || name is "mscorlib" or "netstandard" or "OpenTK" || assembly == typeof(Game).Assembly);
+}
