@@ -26,7 +26,7 @@ public static class ShadowScenes
             "The light's depth buffer copied into a depth texture, projected with eye-linear TexGen and the texture matrix; ARB_shadow marks a pixel shadowed when it is farther from the light than the stored depth. Polygon offset keeps lit surfaces from shadowing themselves.",
             Keys: ShadowMapKeys,
             MustDiffer: [new(0, "shadow-mapping-acne", 0, "without polygon offset lit surfaces shadow themselves in stripes (acne)"),
-                         new(0, "shadow-mapping-low-res", 0, "a 64×64 map makes the shadow's edges jagged")]),
+                         new(0, "shadow-mapping-low-res", 0, "a 64×64 map makes the shadow's edges jagged", MinFraction: 0.004)]),
         new("shadow-mapping-acne", "1.11.10", "Shadow Mapping", "Shadow acne without polygon offset", () => new ShadowMapping(polygonOffset: false), [0],
             "The same map without polygon offset: every lit surface is compared with its own rounded depth and shadows itself in stripes and moiré.",
             Keys: ShadowMapKeys),

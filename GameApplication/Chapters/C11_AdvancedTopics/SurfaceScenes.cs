@@ -20,7 +20,7 @@ public static class SurfaceScenes
             ]),
         new("sub-textures", "1.11.2", "Sub Textures", "PixelStore sub-rectangles and TexSubImage2D", () => new SubTextures(), [0, 40],
             "Left the whole taxi picture (cab outlined red, live corner green); middle the cab uploaded as its own texture with UnpackRowLength/SkipPixels/SkipRows; right a copy whose corner is rewritten each frame with TexSubImage2D (a radar sweep, frame 40 turned 60 degrees on).",
-            MustDiffer: [new(40, "sub-textures", 0, "the TexSubImage2D region changes between frames")]),
+            MustDiffer: [new(40, "sub-textures", 0, "the TexSubImage2D region changes between frames", MinFraction: 0.002)]),
         new("billboards", "1.11.3", "Billboarding", "Cylindrical, spherical and fixed quads as the camera orbits", () => new Billboards(), [0, 150, 300],
             "Left trees are cylindrical billboards (forward = -camera forward, up kept, right = up x forward) and turn to the orbiting camera; right the same quads fixed facing +Z go thin from the side; the glows above are spherical billboards.",
             MustDiffer: [new(150, "billboards", 0, "the camera has orbited 50 degrees")]),
