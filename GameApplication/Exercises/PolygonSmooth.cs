@@ -7,7 +7,9 @@ namespace GameApplication.Exercises;
 /// <summary>
 /// Starter for the exercise <c>polygon-smooth</c> (book 1.4.7 Polygons, On your own):
 /// Disable polygon smoothing (EnableCap.PolygonSmooth) and draw a triangle on the left; enable it and
-/// draw one on the right. Use GL.IsEnabled to check the state.
+/// draw one on the right. Use GL.IsEnabled to check the state. Smoothing writes each edge pixel's coverage
+/// into alpha, so it shows only with blending (1.7): enable EnableCap.Blend with
+/// GL.BlendFunc(SrcAlpha, OneMinusSrcAlpha) while you draw the smoothed triangle, and disable both after.
 /// Check it against the reference with
 /// <c>dotnet run --project GameApplication -- check polygon-smooth</c> (see docs/exercises.md).
 /// </summary>
