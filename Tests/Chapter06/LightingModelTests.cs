@@ -121,6 +121,73 @@ public class LightingModelTests
         CheckProbes("directional-three-lights", 0, TestScene(OracleCamera.Orbit(0), 0, [D1Light, D3Red, D4Green]),
             Probe.Floor(-3, -4), Probe.Object("cube", -1, 0.5, -0.5), Probe.Object("sphere", 2.0, 1.0, -1.3), Probe.Object("sphere", 3.0, 1.0, -1.3));
 
+    /// <summary>Frame 400 (200° round the orbit, as in the book's picture): the cube's +X face looks toward the
+    /// screen's right, where the green light comes from, and is plainly green.</summary>
+    [Test]
+    public void DirectionalThreeLightsGreenFace()
+    {
+        const int frame = 400;
+        var oracle = TestScene(OracleCamera.Orbit(frame), 0, [D1Light, D3Red, D4Green]);
+        var face = Probe.Object("cube", 0, 0.8, 0.9);
+        CheckProbes("directional-three-lights", frame, oracle,
+            face, Probe.Object("cube", -1, 0.8, 1.5), Probe.Object("sphere", 3.2, 1.2, 0.2), Probe.Floor(-4, 4));
+        var (x, y, _) = FindPixel(oracle, face);
+        var (r, g, b, _) = Render("directional-three-lights", frame)[x, y];
+        Assert.That(g, Is.GreaterThan(200), $"the cube's side toward the green light is green: ({r},{g},{b})");
+        Assert.That(g, Is.GreaterThan(Math.Max(r, b) + 100), $"and mostly green: ({r},{g},{b})");
+    }
+
+    // ---------------------------------------------------------------------------------------------------
+    // Moving and rotating (1.6.4.5): the flashlight's scaled body parts need GL.Enable(Normalize) (1.6.8).
+
+    static V3 RotateX(V3 v, double degrees)
+    {
+        double a = degrees * Math.PI / 180, c = Math.Cos(a), s = Math.Sin(a);
+        return new V3(v.X, c * v.Y - s * v.Z, s * v.Y + c * v.Z);
+    }
+
+    static V3 RotateY(V3 v, double degrees)
+    {
+        double a = degrees * Math.PI / 180, c = Math.Cos(a), s = Math.Sin(a);
+        return new V3(c * v.X + s * v.Z, v.Y, -s * v.X + c * v.Z);
+    }
+
+    /// <summary>
+    /// Frame 0 of the flashlight (body angle 0, arm raised 35°, camera 70° round the orbit): the arm is a cube
+    /// scaled (0.15, 0.15, 0.6), and with Normalize its top face takes the fill light (0.35 white from
+    /// (-0.8, 1, -0.3)) at the face's true angle — a dim grey, not the white a 1/0.15-times-long normal gives.
+    /// </summary>
+    [Test]
+    public void FlashlightArmIsLitWithUnitNormals()
+    {
+        const double armAngle = 35, bodyAngle = 0;
+        var camera = OracleCamera.Orbit(70, W, H, degreesPerSecond: 60);
+        V3 shoulder = new(0.5, 1.5, -4), armOffset = new(0.7, 1.2, 0);
+        V3 Arm(V3 p) => shoulder + RotateY(armOffset + RotateX(new V3(0, 0, 0.6) + new V3(p.X * 0.15, p.Y * 0.15, p.Z * 0.6), armAngle), bodyAngle);
+        V3 ArmNormal(V3 n) => RotateY(RotateX(new V3(n.X / 0.15, n.Y / 0.15, n.Z / 0.6), armAngle), bodyAngle).Normalized;
+        V3 Torso(V3 p) => shoulder + RotateY(new V3(p.X * 0.5, p.Y * 1.5, p.Z * 0.3), bodyAngle);
+        V3 TorsoNormal(V3 n) => RotateY(new V3(n.X / 0.5, n.Y / 1.5, n.Z / 0.3), bodyAngle).Normalized;
+        var fill = new OracleLight { Position = (camera.DirectionToEye(new V3(-0.8, 1, -0.3)), 0), Diffuse = new V3(0.35, 0.35, 0.35) };
+        var flashlight = new OracleLight
+        {
+            Position = (camera.ToEye(shoulder + RotateY(armOffset + RotateX(new V3(0, 0, 1.2), armAngle), bodyAngle)), 1),
+            Diffuse = new V3(1, 1, 0.8), Specular = White, SpotCutoff = 20, SpotExponent = 4,
+            SpotDirection = camera.DirectionToEye(RotateY(RotateX(new V3(0, 0, 1), armAngle), bodyAngle)),
+        };
+        var cube = Primitives.CubeTriangles();
+        OracleMesh Part(string name, Func<V3, V3> place, Func<V3, V3> normal) => new(name,
+            [.. cube.Select(v => place(new V3(v.X, v.Y, v.Z)))], [.. cube.Select(v => normal(new V3(v.NX, v.NY, v.NZ)))],
+            OracleMaterial.Default, [fill, flashlight]);
+        var oracle = new GouraudOracle(camera, new LightModel(), Part("arm", Arm, ArmNormal), Part("torso", Torso, TorsoNormal));
+        var top = Probe.Object("arm", Arm(new V3(0, 1, 0)).X, Arm(new V3(0, 1, 0)).Y, Arm(new V3(0, 1, 0)).Z);
+        CheckProbes("moving-lights-flashlight", 0, oracle, top, Probe.Object("torso", Torso(new V3(-1, 0.3, 0)).X, Torso(new V3(-1, 0.3, 0)).Y, Torso(new V3(-1, 0.3, 0)).Z));
+
+        var (x, y, hit) = FindPixel(oracle, top);
+        Assert.That(hit.Colour.ToBytes().R, Is.LessThan(160), "the arm's top face is grey with unit normals");
+        Assert.That(Render("moving-lights-flashlight-unnormalized", 0)[x, y].R, Is.GreaterThan(250),
+            "without Normalize the scaled normal is 6.7 long and the same face saturates");
+    }
+
     // ---------------------------------------------------------------------------------------------------
     // Point lights (1.6.5.2): set after the view, so given in world space and moved into eye space here.
 
@@ -164,6 +231,21 @@ public class LightingModelTests
 
     // ---------------------------------------------------------------------------------------------------
     // Spot light (1.6.5.3): position after the view (world), direction from Initialize (eye space).
+
+    /// <summary>Frame 400: the camera is on the light's side, so the faces the point light at (0, 3, 3) reaches
+    /// are on screen — the cube's +Z face and the sphere's near side lit, the floor's pool around (0, 0, 3).</summary>
+    [Test]
+    public void SpotDemoPointLightLitSide()
+    {
+        const int frame = 400;
+        var camera = OracleCamera.Orbit(frame);
+        var oracle = TestScene(camera, 8, [YellowPoint(camera, new V3(0, 3, 3))]);
+        var cubeFace = Probe.Object("cube", -1, 0.7, 1.5);
+        CheckProbes("spot-light-point", frame, oracle,
+            cubeFace, Probe.Object("sphere", 2.3, 1.3, 0.4), Probe.Floor(0.3, 3.2), Probe.Floor(-3, 5), Probe.Floor(4, -3));
+        var (x, y, _) = FindPixel(oracle, cubeFace);
+        Assert.That(Render("spot-light-point", frame)[x, y].R, Is.GreaterThan(100), "the cube's face toward the light is lit");
+    }
 
     [TestCase(0)]
     [TestCase(360)]
@@ -296,13 +378,36 @@ public class LightingModelTests
     static readonly OracleLight ModelLight = new() { Position = (new V3(0, 1, 1), 0), Ambient = Black, Diffuse = White, Specular = White };
     static readonly OracleMaterial ModelMaterial = new() { Ambient = new V3(0.3, 0.5, 1), Diffuse = new V3(0.3, 0.5, 1), Specular = White, Shininess = 16 };
 
+    /// <summary>
+    /// The global ambient on spheres with a white material ambient, lit from the screen's right (eye-space
+    /// (1, 0.5, 0.5)): on each sphere's shadowed side only the global ambient is left, in its own colour —
+    /// 0.2 grey on the right sphere, (0, 0.2, 0.3) under water in the centre, black on the left.
+    /// </summary>
     [Test]
     public void LightingModelGlobalAmbient()
     {
-        var underWater = new LightModel { GlobalAmbient = new V3(0, 0.2, 0.3) };
-        var probes = SphereProbes();
-        CheckProbes("lighting-model-ambient", 0, ThreeSpheres(ModelLight, new LightModel(), ModelMaterial, ModelMaterial, ModelMaterial), probes[..3]);
-        CheckProbes("lighting-model-ambient", 0, ThreeSpheres(ModelLight, underWater, ModelMaterial, ModelMaterial, ModelMaterial), probes[3..]);
+        var light = ModelLight with { Position = (new V3(1, 0.5, 0.5), 0) };
+        var material = ModelMaterial with { Ambient = White };
+        V3[] globals = [new(0.2, 0.2, 0.2), new(0, 0.2, 0.3), Black];
+        var shadowed = new List<(int R, int G, int B)>();
+        for (int i = 0; i < 3; ++i)
+        {
+            double cx = -3 + 3 * i;
+            // World +X is the screen's left from this camera: the shadowed side is toward +X.
+            var dark = Probe.Object($"sphere{i + 1}", cx + 0.75, 1.0, -0.55);
+            var oracle = ThreeSpheres(light, new LightModel { GlobalAmbient = globals[i] }, material, material, material);
+            CheckProbes("lighting-model-ambient", 0, oracle, dark, Probe.Object($"sphere{i + 1}", cx - 0.5, 1.3, -0.7));
+            var (x, y, hit) = FindPixel(oracle, dark);
+            var (er, eg, eb) = globals[i].ToBytes();
+            var (pr, pg, pb) = hit.Colour.ToBytes();
+            Assert.That(new[] { pr - er, pg - eg, pb - eb }, Is.All.InRange(-1, 1), $"sphere {i + 1}'s shadowed side is the global ambient alone");
+            var (r, g, b, _) = Render("lighting-model-ambient", 0)[x, y];
+            shadowed.Add((r, g, b));
+        }
+        // The three shadows must look plainly different: grey, sea-blue, black.
+        Assert.That(shadowed[0].R, Is.GreaterThan(40), $"grey: {shadowed[0]}");
+        Assert.That(shadowed[1].B - shadowed[1].R, Is.GreaterThan(60), $"under water: {shadowed[1]}");
+        Assert.That(shadowed[2].R + shadowed[2].G + shadowed[2].B, Is.LessThan(10), $"black: {shadowed[2]}");
     }
 
     [Test]

@@ -95,10 +95,67 @@ public class SceneChecks
             Pixels.AssertColor(smooth, x, y, colour, 40, $"smooth corner near {at}");
             Pixels.AssertColor(flat, x, y, Blue, 0, $"flat triangle near {at}");
         }
-        var (mx, my) = Pixel(camera, new V3(0, 0, -5));
+        // Below the middle: the edge-on grid and the Y axis cross the middle itself.
+        var (mx, my) = Pixel(camera, new V3(0, -2, -5));
         var (r, g, b, _) = smooth[mx, my];
         Assert.That(new[] { r, g, b }, Is.All.InRange(40, 200), "colours blend in the middle");
         Pixels.AssertColor(flat, mx, my, Blue, 0, "flat: the last vertex's colour everywhere");
+    }
+
+    /// <summary>
+    /// The grid is edge-on through the middle of the picture and the triangle lies behind it (z = -5): the
+    /// grid lines nearer the camera and the green Y axis (at z = 0) must show over the triangle, as in the
+    /// book's screenshot — which takes the depth test.
+    /// </summary>
+    [TestCase("shading-triangle")]
+    [TestCase("shading-triangle-flat")]
+    public void ShadingTriangleIsBehindTheGridAndTheYAxis(string id)
+    {
+        var image = TestRender.Frame(id, 0);
+        var camera = new OracleCamera(new V3(0, 0, 30), new V3(0, 0, 0), new V3(0, 1, 0), 60, 400, 300);
+        var (ax, ay) = Pixel(camera, new V3(0, 0.6, 0));
+        bool green = false;
+        for (int dx = -1; dx <= 1; ++dx) green |= image[ax + dx, ay] is { R: 0, G: 255, B: 0 };
+        Assert.That(green, Is.True, $"the green Y axis over the triangle near ({ax},{ay})");
+        // Inside the triangle (x from -9 to 9 at y = 0), the row of the edge-on grid is grey.
+        var (left, row) = Pixel(camera, new V3(-9, 0, -5));
+        var (right, _) = Pixel(camera, new V3(9, 0, -5));
+        int grey = 0, columns = 0;
+        for (int x = left; x <= right; x += 4, ++columns)
+        {
+            bool any = false;
+            for (int y = row - 1; y <= row + 1; ++y) any |= image[x, y] is { R: 128, G: 128, B: 128 };
+            if (any) ++grey;
+        }
+        Assert.That(grey, Is.EqualTo(columns), "the nearer grid lines stay in front of the triangle");
+    }
+
+    /// <summary>Frame 180 of the dynamic lights: the green light has gone a quarter round (its line points along
+    /// +X), the red one 45° up; both debug lines are long enough to read.</summary>
+    [Test]
+    public void DynamicLightsDebugLinesShowTheDirections()
+    {
+        var image = TestRender.Frame("directional-dynamic", 180);
+        var camera = OracleCamera.Orbit(0);
+        var origin = new V3(4, 4, 0);
+        (V3 End, (int, int, int) Colour, string What)[] lines =
+        [
+            (origin + new V3(1, 0, 0), Green, "green: the light at (-1,0,0) shines along +X"),
+            (origin + new V3(0, Math.Sqrt(0.5), Math.Sqrt(0.5)), Red, "red: 45° up its vertical circle"),
+        ];
+        foreach (var (end, colour, what) in lines)
+        {
+            var (x0, y0) = camera.ToPixel(origin);
+            var (x1, y1) = camera.ToPixel(end);
+            Assert.That(Math.Sqrt((x1 - x0) * (x1 - x0) + (y1 - y0) * (y1 - y0)), Is.GreaterThan(12), $"{what}: long on screen");
+            var mid = origin * 0.5 + end * 0.5;
+            var (mx, my) = Pixel(camera, mid);
+            bool found = false;
+            for (int dy = -1; dy <= 1; ++dy)
+                for (int dx = -1; dx <= 1; ++dx)
+                    found |= image[mx + dx, my + dy] is var p && (p.R, p.G, p.B) == colour;
+            Assert.That(found, Is.True, $"{what}: the line's middle near ({mx},{my})");
+        }
     }
 
     [Test]

@@ -81,25 +81,38 @@ public sealed class ShadingModels : Game
 
 /// <summary>
 /// 1.6.2.1 On Your Own: a big triangle in front of a camera at (0, 0, 30) with a 60° perspective, red at the
-/// right angle (bottom left), green bottom right, blue at the top. Smooth by default; the exercise switches it
-/// to flat, which paints the whole triangle blue (its last vertex).
+/// right angle (bottom left), green bottom right, blue at the top, behind the grid (z = -5). Smooth by default;
+/// the exercise switches it to flat, which paints the whole triangle blue (its last vertex). The grid is seen
+/// edge-on: with the depth test its lines nearer than the triangle, and the green Y axis, stay in front of it,
+/// as in the book's screenshot.
 /// </summary>
 public sealed class ShadingTriangle(ShadingModel shading = ShadingModel.Smooth) : Game
 {
     Grid grid = null!;
 
-    public override void Initialize() => grid = new Grid();
+    public override void Initialize()
+    {
+        grid = new Grid();
+        // The listing never enables it, but its picture needs it: without it the triangle, drawn last,
+        // paints over the grid lines and the Y axis in front of it.
+        GL.Enable(EnableCap.DepthTest);
+    }
 
     public override void Resize(int width, int height)
     {
-        base.Resize(width, height);
-        View.LoadPerspective(60, (float)width / height, 0.01f, 1000.0f);
+        base.Resize(width, height); // the host has set the viewport to the whole window
+        float aspect = (float)width / height;
+        GL.MatrixMode(MatrixMode.Projection);
+        Matrix4 perspective = Matrix4.Perspective(60, aspect, 0.01f, 1000.0f);
+        GL.LoadMatrix(Matrix4.Transpose(perspective).Matrix);
+        GL.MatrixMode(MatrixMode.Modelview);
         GL.LoadIdentity();
     }
 
     public override void Render()
     {
-        View.LoadLookAt(new Vector3(0, 0, 30), new Vector3(0, 0, 0), new Vector3(0, 1, 0));
+        Matrix4 lookAt = Matrix4.LookAt(new Vector3(0, 0, 30), new Vector3(0, 0, 0), new Vector3(0, 1, 0));
+        GL.LoadMatrix(lookAt.OpenGL);
         grid.Render();
         GL.ShadeModel(shading);
         GL.Begin(PrimitiveType.Triangles);

@@ -4,25 +4,24 @@ using OpenTK.Graphics.OpenGL;
 
 namespace GameApplication.Chapters.C06_ColorsAndLights;
 
-// 1.6.5.1 Directional Light: "make a new scene for each sub-section". Each copies the orbiting test scene
-// and turns lighting on. The lights are configured in Initialize, where the modelview is the identity, so
-// their directions are in eye space: they turn with the camera and the floor keeps one colour all orbit.
-// The book's `white` array is {0,0,0,1} (black); with the default black material specular it makes no
-// difference, and the companion writes the white it names.
+// 1.6.5.1 Directional Light: "make a new scene for each sub-section". Each is a copy of the orbiting test
+// scene (LightingScene: floor, camera, objects) that turns lighting on and configures its lights, written out
+// in full as the book's listing is. The lights are configured in Initialize, where the modelview is the
+// identity, so their directions are in eye space: they turn with the camera and the floor keeps one colour
+// all orbit. The book's `white` array is {0,0,0,1} (black); with the default black material specular it makes
+// no difference, and the companion writes the white it names.
 
 /// <summary>1.6.5.1 Adding one light: a blue directional light from the upper front.</summary>
-public class DirectionalOneLight : LightingScene
+public sealed class DirectionalOneLight : LightingScene
 {
-    protected static readonly float[] white = [1f, 1f, 1f, 1f];
-    protected static readonly float[] blue = [0f, 0f, 1f, 1f];
-    protected static readonly float[] red = [1f, 0f, 0f, 1f];
-    protected static readonly float[] green = [0f, 1f, 0f, 1f];
-
     public override void Initialize()
     {
         base.Initialize();
         GL.Enable(EnableCap.Lighting);
         GL.Enable(EnableCap.Light0);
+
+        float[] white = [1f, 1f, 1f, 1f];
+        float[] blue = [0f, 0f, 1f, 1f];
         GL.Light(LightName.Light0, LightParameter.Position, new float[] { 0.0f, 0.5f, 0.5f, 0.0f });
         GL.Light(LightName.Light0, LightParameter.Ambient, blue);
         GL.Light(LightName.Light0, LightParameter.Diffuse, blue);
@@ -31,22 +30,41 @@ public class DirectionalOneLight : LightingScene
 }
 
 /// <summary>1.6.5.1 Light direction: the same light from below; the floor gets only ambient.</summary>
-public sealed class DirectionalLightDirection : DirectionalOneLight
+public sealed class DirectionalLightDirection : LightingScene
 {
     public override void Initialize()
     {
         base.Initialize();
+        GL.Enable(EnableCap.Lighting);
+        GL.Enable(EnableCap.Light0);
+
+        float[] white = [1f, 1f, 1f, 1f];
+        float[] blue = [0f, 0f, 1f, 1f];
         GL.Light(LightName.Light0, LightParameter.Position, new float[] { 0.0f, -0.5f, 0.5f, 0.0f });
+        GL.Light(LightName.Light0, LightParameter.Ambient, blue);
+        GL.Light(LightName.Light0, LightParameter.Diffuse, blue);
+        GL.Light(LightName.Light0, LightParameter.Specular, white);
     }
 }
 
 /// <summary>1.6.5.1 Two lights: blue from above (Light0) and red from below (Light1).</summary>
-public class DirectionalTwoLights : DirectionalOneLight
+public sealed class DirectionalTwoLights : LightingScene
 {
     public override void Initialize()
     {
         base.Initialize();
+        GL.Enable(EnableCap.Lighting);
+        GL.Enable(EnableCap.Light0);
         GL.Enable(EnableCap.Light1);
+
+        float[] white = [1f, 1f, 1f, 1f];
+        float[] blue = [0f, 0f, 1f, 1f];
+        float[] red = [1f, 0f, 0f, 1f];
+        GL.Light(LightName.Light0, LightParameter.Position, new float[] { 0.0f, 0.5f, 0.5f, 0.0f });
+        GL.Light(LightName.Light0, LightParameter.Ambient, blue);
+        GL.Light(LightName.Light0, LightParameter.Diffuse, blue);
+        GL.Light(LightName.Light0, LightParameter.Specular, white);
+
         GL.Light(LightName.Light1, LightParameter.Position, new float[] { 0.0f, -0.5f, 0.5f, 0.0f });
         GL.Light(LightName.Light1, LightParameter.Ambient, red);
         GL.Light(LightName.Light1, LightParameter.Diffuse, red);
@@ -54,13 +72,35 @@ public class DirectionalTwoLights : DirectionalOneLight
     }
 }
 
-/// <summary>1.6.5.1 On your own: a third, green light (Light2) pointing straight left, (1, 0, 0, 0).</summary>
-public sealed class DirectionalThreeLights : DirectionalTwoLights
+/// <summary>
+/// 1.6.5.1 On your own: the two-light scene plus a third, green light (Light2) pointing straight left,
+/// (1, 0, 0, 0). Faces turned toward the screen's right take the green; the floor, parallel to it, only gains
+/// its ambient.
+/// </summary>
+public sealed class DirectionalThreeLights : LightingScene
 {
     public override void Initialize()
     {
         base.Initialize();
+        GL.Enable(EnableCap.Lighting);
+        GL.Enable(EnableCap.Light0);
+        GL.Enable(EnableCap.Light1);
         GL.Enable(EnableCap.Light2);
+
+        float[] white = [1f, 1f, 1f, 1f];
+        float[] blue = [0f, 0f, 1f, 1f];
+        float[] red = [1f, 0f, 0f, 1f];
+        float[] green = [0f, 1f, 0f, 1f];
+        GL.Light(LightName.Light0, LightParameter.Position, new float[] { 0.0f, 0.5f, 0.5f, 0.0f });
+        GL.Light(LightName.Light0, LightParameter.Ambient, blue);
+        GL.Light(LightName.Light0, LightParameter.Diffuse, blue);
+        GL.Light(LightName.Light0, LightParameter.Specular, white);
+
+        GL.Light(LightName.Light1, LightParameter.Position, new float[] { 0.0f, -0.5f, 0.5f, 0.0f });
+        GL.Light(LightName.Light1, LightParameter.Ambient, red);
+        GL.Light(LightName.Light1, LightParameter.Diffuse, red);
+        GL.Light(LightName.Light1, LightParameter.Specular, white);
+
         // (1,0,0,0) is the direction *toward* the light: it shines from the screen's right, travelling left.
         GL.Light(LightName.Light2, LightParameter.Position, new float[] { 1.0f, 0.0f, 0.0f, 0.0f });
         GL.Light(LightName.Light2, LightParameter.Ambient, green);
@@ -70,28 +110,26 @@ public sealed class DirectionalThreeLights : DirectionalTwoLights
 }
 
 /// <summary>
-/// 1.6.5.1 Dynamic lights: the camera stands still while the red light circles vertically (15°/s) and the
-/// green one horizontally (30°/s). Their positions are set after the view matrix, so they are world-space
-/// directions; two unlit lines at (4, 4, 0) show where each light shines.
+/// 1.6.5.1 Dynamic lights: the three-light scene with the camera standing still while the red light circles
+/// vertically (15°/s) and the green one horizontally (30°/s). Their positions are set after the view
+/// matrix, so they are world-space directions; two unlit lines at (4, 4, 0) show where each light shines.
 /// </summary>
 public class DirectionalDynamic : LightingScene
 {
-    protected static readonly float[] white = [1f, 1f, 1f, 1f];
-    protected static readonly float[] blue = [0f, 0f, 1f, 1f];
-    protected static readonly float[] red = [1f, 0f, 0f, 1f];
-    protected static readonly float[] green = [0f, 1f, 0f, 1f];
-
     protected float redAngleX = 0.0f, redAngleY = 0.0f, greenAngleX = 0.0f, greenAngleY = 0.0f;
-    protected Vector3 redPosition, greenPosition;
 
     public override void Initialize()
     {
         base.Initialize();
-        orbitCamera = false;
         GL.Enable(EnableCap.Lighting);
         GL.Enable(EnableCap.Light0);
         GL.Enable(EnableCap.Light1);
         GL.Enable(EnableCap.Light2);
+
+        float[] white = [1f, 1f, 1f, 1f];
+        float[] blue = [0f, 0f, 1f, 1f];
+        float[] red = [1f, 0f, 0f, 1f];
+        float[] green = [0f, 1f, 0f, 1f];
         GL.Light(LightName.Light0, LightParameter.Position, new float[] { 0.0f, 0.5f, 0.5f, 0.0f });
         GL.Light(LightName.Light0, LightParameter.Ambient, blue);
         GL.Light(LightName.Light0, LightParameter.Diffuse, blue);
@@ -102,7 +140,6 @@ public class DirectionalDynamic : LightingScene
         GL.Light(LightName.Light2, LightParameter.Ambient, green);
         GL.Light(LightName.Light2, LightParameter.Diffuse, green);
         GL.Light(LightName.Light2, LightParameter.Specular, white);
-        UpdateLightPositions();
     }
 
     public override void Update(float dTime)
@@ -110,13 +147,6 @@ public class DirectionalDynamic : LightingScene
         //cameraAngleX += 30f * dTime;
         redAngleY += 15.0f * dTime;
         greenAngleX += 30.0f * dTime;
-        UpdateLightPositions();
-    }
-
-    void UpdateLightPositions()
-    {
-        redPosition = View.OrbitEye(redAngleX, redAngleY, 1);
-        greenPosition = View.OrbitEye(greenAngleX, greenAngleY, 1);
     }
 
     public override void Render()
@@ -132,8 +162,20 @@ public class DirectionalDynamic : LightingScene
         RenderCube();
     }
 
+    /// <summary>Where the red and green lights are: on a unit sphere, by the orbit camera's formula.</summary>
+    protected (Vector3 Red, Vector3 Green) LightPositions()
+    {
+        float rx = redAngleX * MathF.PI / 180.0f, ry = redAngleY * MathF.PI / 180.0f;
+        float gx = greenAngleX * MathF.PI / 180.0f, gy = greenAngleY * MathF.PI / 180.0f;
+        Vector3 redPosition = new(1 * -MathF.Sin(rx) * MathF.Cos(ry), 1 * -MathF.Sin(ry), -1 * MathF.Cos(rx) * MathF.Cos(ry));
+        Vector3 greenPosition = new(1 * -MathF.Sin(gx) * MathF.Cos(gy), 1 * -MathF.Sin(gy), -1 * MathF.Cos(gx) * MathF.Cos(gy));
+        return (redPosition, greenPosition);
+    }
+
+    /// <summary>Light1 and Light2 set after the view: directions in world space.</summary>
     protected void SetMovingLights()
     {
+        var (redPosition, greenPosition) = LightPositions();
         GL.Light(LightName.Light1, LightParameter.Position, new float[] { redPosition.X, redPosition.Y, redPosition.Z, 0.0f });
         GL.Light(LightName.Light2, LightParameter.Position, new float[] { greenPosition.X, greenPosition.Y, greenPosition.Z, 0.0f });
     }
@@ -141,6 +183,7 @@ public class DirectionalDynamic : LightingScene
     /// <summary>The debug lines: from (4, 4, 0) along the direction each light travels.</summary>
     protected void RenderLightDirections()
     {
+        var (redPosition, greenPosition) = LightPositions();
         GL.Disable(EnableCap.Lighting);
         GL.PushMatrix();
         GL.Translate(4f, 4f, 0f);
@@ -160,17 +203,16 @@ public class DirectionalDynamic : LightingScene
 }
 
 /// <summary>
-/// 1.6.5.1 Independently lit objects: lights are switched per object. The torus is lit only by Light1
-/// (red), the sphere only by Light2 (green), the cube by Light0 (blue) and Light1 recycled as a static purple
-/// light; the floor by blue and purple. With <c>fixRed</c> false this is the book's broken intermediate step,
-/// where Light1 stays purple and the torus shows purple and blue.
+/// 1.6.5.1 Independently lit objects: the dynamic-lights scene with lights switched per object. The torus is
+/// lit only by Light1 (red), the sphere only by Light2 (green), the cube by Light0 (blue) and Light1 recycled
+/// as a static purple light; the floor by blue and purple. With <c>fixRed</c> false this is the book's broken
+/// intermediate step, where Light1 stays purple and the torus shows purple and blue.
 /// </summary>
 public sealed class DirectionalIndependent(bool fixRed = true) : DirectionalDynamic
 {
-    static readonly float[] purple = [1f, 0f, 1f, 1f];
-
     public override void Render()
     {
+        float[] red = [1f, 0f, 0f, 1f];
         LoadCamera();
         LightFloor();
         grid.Render();
@@ -214,8 +256,10 @@ public sealed class DirectionalIndependent(bool fixRed = true) : DirectionalDyna
         GL.PopMatrix();
     }
 
+    /// <summary>Light1 recycled for the cube: purple, from a static world direction below and in front.</summary>
     static void LightCube()
     {
+        float[] purple = [1f, 0f, 1f, 1f];
         GL.Light(LightName.Light1, LightParameter.Diffuse, purple);
         GL.Light(LightName.Light1, LightParameter.Ambient, purple);
         GL.Light(LightName.Light1, LightParameter.Position, new float[] { 0.0f, -0.5f, -0.5f, 0.0f });

@@ -6,7 +6,7 @@ namespace GameApplication.Chapters.C06_ColorsAndLights;
 /// <summary>The lighting-model settings of 1.6.9, one practice scene each.</summary>
 public enum LightModelOption
 {
-    /// <summary>Global ambient (0, 0.2, 0.3): "under water".</summary>
+    /// <summary>Global ambient (0, 0.2, 0.3), "under water", beside the default 0.2 grey and the author's usual black.</summary>
     UnderWaterAmbient,
     /// <summary>Local viewer: highlights computed from the real eye position, not from straight ahead.</summary>
     LocalViewer,
@@ -19,7 +19,8 @@ public enum LightModelOption
 /// <summary>
 /// 1.6.9 The Lighting Model, practice scenes on the material test scene (three spheres seen from (0, 5, -7))
 /// under a white directional light from (0, 1, 1), with a white specular and shininess 16. In each, the
-/// right-hand sphere on screen (sphere 1) keeps the default lighting model and the other two use the option.
+/// right-hand sphere on screen (sphere 1) keeps the default lighting model and the other two use the option;
+/// the global ambient scene gives the left sphere the black the author often uses instead.
 /// </summary>
 public sealed class LightingModelDemo(LightModelOption option) : MaterialTestScene(lit: true)
 {
@@ -33,6 +34,13 @@ public sealed class LightingModelDemo(LightModelOption option) : MaterialTestSce
         Material(MaterialParameter.AmbientAndDiffuse, [0.3f, 0.5f, 1f, 1f]);
         Material(MaterialParameter.Specular, white);
         GL.Material(MaterialFace.FrontAndBack, MaterialParameter.Shininess, 16.0f);
+        if (option == LightModelOption.UnderWaterAmbient)
+        {
+            // The light from the screen's right leaves the left half of each sphere to the ambient alone, and a
+            // white material ambient shows the global ambient there in its own colour.
+            GL.Light(LightName.Light0, LightParameter.Position, new float[] { 1f, 0.5f, 0.5f, 0f });
+            Material(MaterialParameter.Ambient, white);
+        }
         if (option == LightModelOption.TwoSide)
         {
             // Only the back faces get orange, so the inside shows which side GL lit.
@@ -65,7 +73,8 @@ public sealed class LightingModelDemo(LightModelOption option) : MaterialTestSce
         switch (option)
         {
             case LightModelOption.UnderWaterAmbient:
-                GL.LightModel(LightModelParameter.LightModelAmbient, use ? new float[] { 0f, 0.2f, 0.3f, 1f } : new float[] { 0.2f, 0.2f, 0.2f, 1f });
+                float[][] ambient = [[0.2f, 0.2f, 0.2f, 1f], [0f, 0.2f, 0.3f, 1f], [0f, 0f, 0f, 1f]];
+                GL.LightModel(LightModelParameter.LightModelAmbient, ambient[index]);
                 break;
             case LightModelOption.LocalViewer:
                 GL.LightModel(LightModelParameter.LightModelLocalViewer, use ? 1 : 0);

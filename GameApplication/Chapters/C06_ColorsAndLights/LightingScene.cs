@@ -17,9 +17,6 @@ public class LightingScene : Game
     protected float cameraAngleY = -25;
     protected float cameraDistance = 10.0f;
 
-    /// <summary>Whether <see cref="Update"/> turns the camera (the Dynamic Lights demo stops it).</summary>
-    protected bool orbitCamera = true;
-
     public override void Initialize()
     {
         grid = new Grid(true);
@@ -29,13 +26,17 @@ public class LightingScene : Game
 
     public override void Resize(int width, int height)
     {
-        base.Resize(width, height);
-        View.LoadPerspective(60.0f, (float)width / height, 0.01f, 1000.0f);
+        base.Resize(width, height); // the host has set the viewport to the whole window
+        float aspect = (float)width / height;
+        GL.MatrixMode(MatrixMode.Projection);
+        Matrix4 perspective = Matrix4.Perspective(60.0f, aspect, 0.01f, 1000.0f);
+        GL.LoadMatrix(perspective.OpenGL);
+        GL.MatrixMode(MatrixMode.Modelview);
     }
 
     public override void Update(float dTime)
     {
-        if (orbitCamera) cameraAngleX += 30f * dTime;
+        cameraAngleX += 30f * dTime;
     }
 
     public override void Render()
@@ -47,9 +48,17 @@ public class LightingScene : Game
         RenderCube();
     }
 
-    /// <summary>The orbiting view: <c>Matrix4.LookAt(eye, origin, up)</c> loaded into the modelview.</summary>
-    protected void LoadCamera() =>
-        View.LoadLookAt(View.OrbitEye(cameraAngleX, cameraAngleY, cameraDistance), new Vector3(0, 0, 0), new Vector3(0, 1, 0));
+    /// <summary>The orbiting view: the eye on a sphere around the origin (<c>cameraAngleX</c> degrees around Y,
+    /// 0 looking from -Z; <c>cameraAngleY</c> of pitch, negative above the floor), loaded with
+    /// <c>Matrix4.LookAt</c>.</summary>
+    protected void LoadCamera()
+    {
+        float ax = cameraAngleX * MathF.PI / 180.0f, ay = cameraAngleY * MathF.PI / 180.0f;
+        Vector3 eyePos = new(cameraDistance * -MathF.Sin(ax) * MathF.Cos(ay), cameraDistance * -MathF.Sin(ay),
+            -cameraDistance * MathF.Cos(ax) * MathF.Cos(ay));
+        Matrix4 lookAt = Matrix4.LookAt(eyePos, new Vector3(0, 0, 0), new Vector3(0, 1, 0));
+        GL.LoadMatrix(Matrix4.Transpose(lookAt).Matrix);
+    }
 
     // The objects, at the book's positions. The colours only show while lighting is off (or with
     // ColorMaterial): a lit object takes its colour from the material.
@@ -88,7 +97,9 @@ public sealed class StaticLightingScene : LightingScene
 
     public override void Render()
     {
-        View.LoadLookAt(new Vector3(0, 5, 10), new Vector3(0, 0, 0), new Vector3(0, 1, 0));
+        Vector3 eyePos = new(0, 5, 10);
+        Matrix4 lookAt = Matrix4.LookAt(eyePos, new Vector3(0, 0, 0), new Vector3(0, 1, 0));
+        GL.LoadMatrix(Matrix4.Transpose(lookAt).Matrix);
         grid.Render();
         RenderTorus();
         RenderSphere();

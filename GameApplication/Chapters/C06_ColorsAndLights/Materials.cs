@@ -37,13 +37,18 @@ public class MaterialTestScene(bool lit = true) : Game
 
     public override void Resize(int width, int height)
     {
-        base.Resize(width, height);
-        View.LoadPerspective(60.0f, (float)width / height, 0.01f, 1000.0f);
+        base.Resize(width, height); // the host has set the viewport to the whole window
+        float aspect = (float)width / height;
+        GL.MatrixMode(MatrixMode.Projection);
+        Matrix4 perspective = Matrix4.Perspective(60.0f, aspect, 0.01f, 1000.0f);
+        GL.LoadMatrix(perspective.OpenGL);
+        GL.MatrixMode(MatrixMode.Modelview);
     }
 
     public override void Render()
     {
-        View.LoadLookAt(new Vector3(0, 5, -7), new Vector3(0, 0, 0), new Vector3(0, 1, 0));
+        Matrix4 lookAt = Matrix4.LookAt(new Vector3(0, 5, -7), new Vector3(0, 0, 0), new Vector3(0, 1, 0));
+        GL.LoadMatrix(Matrix4.Transpose(lookAt).Matrix);
         RenderGrid();
         GL.Color3(0f, 0f, 1f);
         for (int i = 0; i < 3; ++i)

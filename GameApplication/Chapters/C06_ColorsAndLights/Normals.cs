@@ -35,17 +35,25 @@ public sealed class NormalsDemo : Game
         GL.Light(LightName.Light0, LightParameter.Position, new float[] { -1f, 2f, 3f, 0f });
         GL.Enable(EnableCap.ColorMaterial);
         GL.ColorMaterial(MaterialFace.FrontAndBack, ColorMaterialParameter.AmbientAndDiffuse);
+        // The shapes are drawn at 0.9 scale, and GL.Scale scales normals too (by 1/0.9 here): the section's
+        // GL.Enable(Normalize) makes them unit length again after the modelview, at some cost per vertex.
+        GL.Enable(EnableCap.Normalize);
     }
 
     public override void Resize(int width, int height)
     {
-        base.Resize(width, height);
-        View.LoadPerspective(60.0f, (float)width / height, 0.01f, 1000.0f);
+        base.Resize(width, height); // the host has set the viewport to the whole window
+        float aspect = (float)width / height;
+        GL.MatrixMode(MatrixMode.Projection);
+        Matrix4 perspective = Matrix4.Perspective(60.0f, aspect, 0.01f, 1000.0f);
+        GL.LoadMatrix(perspective.OpenGL);
+        GL.MatrixMode(MatrixMode.Modelview);
     }
 
     public override void Render()
     {
-        View.LoadLookAt(new Vector3(0, 2.5f, 7), new Vector3(0, 0, 0), new Vector3(0, 1, 0));
+        Matrix4 lookAt = Matrix4.LookAt(new Vector3(0, 2.5f, 7), new Vector3(0, 0, 0), new Vector3(0, 1, 0));
+        GL.LoadMatrix(Matrix4.Transpose(lookAt).Matrix);
         GL.Color3(0.7f, 0.7f, 0.75f);
 
         Place(-3.3f, 30, () => Draw(Primitives.CubeTriangles(), FaceNormal));
