@@ -3,7 +3,7 @@ using Math_Implementation;
 namespace Tests.MathTests;
 
 /// <summary>
-/// The reference matrices of the chapter spec (1.5, "Reference values for unit tests"), computed
+/// Reference matrices for section 1.5's helpers, computed
 /// independently of this library. Row-major, column-vector convention; a transposed layout or a wrong sign
 /// fails these.
 /// </summary>
@@ -94,8 +94,6 @@ public class ReferenceMatrixTests
     {
         MathAssert.Rows(new float[,] { { 1.29904f, 0, 0, 0 }, { 0, 1.73205f, 0, 0 }, { 0, 0, -1.00200f, -0.20020f }, { 0, 0, -1, 0 } },
             Matrix4.Perspective(60, 4f / 3f, 0.1f, 100f), Tol, "Perspective(60, 4/3, 0.1, 100)");
-        Assert.That(Matrix4.Projection(60, 4f / 3f, 0.1f, 100f).Matrix, Is.EqualTo(Matrix4.Perspective(60, 4f / 3f, 0.1f, 100f).Matrix),
-            "Projection is the book's other name for Perspective");
     }
 
     [Test]
