@@ -48,8 +48,7 @@ public class MaterialTestScene(bool lit = true) : Game
 
     public override void Render()
     {
-        Matrix4 lookAt = Matrix4.LookAt(new Vector3(0, 5, -7), new Vector3(0, 0, 0), new Vector3(0, 1, 0));
-        GL.LoadMatrix(Matrix4.Transpose(lookAt).Matrix);
+        LoadCamera();
         RenderGrid();
         GL.Color3(0f, 0f, 1f);
         for (int i = 0; i < 3; ++i)
@@ -57,6 +56,13 @@ public class MaterialTestScene(bool lit = true) : Game
             BeforeSphere(i);
             RenderSphere(i);
         }
+    }
+
+    /// <summary>The still camera at (0, 5, -7) looking at the origin.</summary>
+    protected static void LoadCamera()
+    {
+        Matrix4 lookAt = Matrix4.LookAt(new Vector3(0, 5, -7), new Vector3(0, 0, 0), new Vector3(0, 1, 0));
+        GL.LoadMatrix(Matrix4.Transpose(lookAt).Matrix);
     }
 
     /// <summary>The floor stays grey: it is drawn with lighting off.</summary>
@@ -68,7 +74,8 @@ public class MaterialTestScene(bool lit = true) : Game
         if (wasLit) GL.Enable(EnableCap.Lighting);
     }
 
-    /// <summary>Material or colour calls for sphere <paramref name="index"/> (0 is the book's sphere 1).</summary>
+    /// <summary>Material or colour calls for sphere <paramref name="index"/> (0 is the book's sphere 1), for
+    /// scenes that vary one setting per sphere; the book's own material demos write their Render out.</summary>
     protected virtual void BeforeSphere(int index) { }
 
     /// <summary>Sphere 1 at (-3, 1, 0), sphere 2 at (0, 1, 0), sphere 3 at (3, 1, 0).</summary>
@@ -90,23 +97,26 @@ public class MaterialTestScene(bool lit = true) : Game
 /// </summary>
 public sealed class MaterialColors(bool defaults = false) : MaterialTestScene
 {
-    protected override void BeforeSphere(int index)
+    public override void Render()
     {
-        switch (index)
-        {
-            case 0:
-                Material(MaterialParameter.Ambient, [1f, 1f, 1f, 1f]);
-                Material(MaterialParameter.Diffuse, [0f, 0f, 0f, 1f]);
-                break;
-            case 1:
-                Material(MaterialParameter.Ambient, [0f, 0f, 0f, 1f]);
-                Material(MaterialParameter.Diffuse, [1f, 1f, 1f, 1f]);
-                break;
-            default:
-                Material(MaterialParameter.Ambient, defaults ? [0.2f, 0.2f, 0.2f, 1f] : [1f, 1f, 1f, 1f]);
-                Material(MaterialParameter.Diffuse, defaults ? [0.8f, 0.8f, 0.8f, 1f] : [1f, 1f, 1f, 1f]);
-                break;
-        }
+        LoadCamera();
+        RenderGrid();
+        GL.Color3(0f, 0f, 1f);
+
+        // Sphere 1: all ambient
+        Material(MaterialParameter.Ambient, [1f, 1f, 1f, 1f]);
+        Material(MaterialParameter.Diffuse, [0f, 0f, 0f, 1f]);
+        RenderSphere(0);
+
+        // Sphere 2: all diffuse
+        Material(MaterialParameter.Ambient, [0f, 0f, 0f, 1f]);
+        Material(MaterialParameter.Diffuse, [1f, 1f, 1f, 1f]);
+        RenderSphere(1);
+
+        // Sphere 3: both white, or the material defaults
+        Material(MaterialParameter.Ambient, defaults ? [0.2f, 0.2f, 0.2f, 1f] : [1f, 1f, 1f, 1f]);
+        Material(MaterialParameter.Diffuse, defaults ? [0.8f, 0.8f, 0.8f, 1f] : [1f, 1f, 1f, 1f]);
+        RenderSphere(2);
     }
 }
 
@@ -135,22 +145,37 @@ public sealed class MaterialSpecular(SpecularStep step = SpecularStep.Shininess)
             GL.Light(LightName.Light0, LightParameter.Specular, green);
     }
 
-    protected override void BeforeSphere(int index)
+    public override void Render()
+    {
+        LoadCamera();
+        RenderGrid();
+        GL.Color3(0f, 0f, 1f);
+        bool colours = step == SpecularStep.GreenLightSpecularColour;
+
+        // Sphere 1: shininess 0 (part 2: no specular)
+        ResetAmbientAndDiffuse();
+        Material(MaterialParameter.Specular, colours ? [0f, 0f, 0f, 1f] : [1f, 1f, 1f, 1f]);
+        GL.Material(MaterialFace.FrontAndBack, MaterialParameter.Shininess, colours ? 16.0f : 0.0f);
+        RenderSphere(0);
+
+        // Sphere 2: shininess 16 (part 2: half specular)
+        ResetAmbientAndDiffuse();
+        Material(MaterialParameter.Specular, colours ? [0.5f, 0.5f, 0.5f, 1f] : [1f, 1f, 1f, 1f]);
+        GL.Material(MaterialFace.FrontAndBack, MaterialParameter.Shininess, 16.0f);
+        RenderSphere(1);
+
+        // Sphere 3: shininess 128 (part 2: white specular, shininess 16)
+        ResetAmbientAndDiffuse();
+        Material(MaterialParameter.Specular, [1f, 1f, 1f, 1f]);
+        GL.Material(MaterialFace.FrontAndBack, MaterialParameter.Shininess, colours ? 16.0f : 128.0f);
+        RenderSphere(2);
+    }
+
+    /// <summary>Material state persists, so each sphere sets the defaults again before its specular.</summary>
+    static void ResetAmbientAndDiffuse()
     {
         Material(MaterialParameter.Ambient, [0.2f, 0.2f, 0.2f, 1f]);
         Material(MaterialParameter.Diffuse, [0.8f, 0.8f, 0.8f, 1f]);
-        if (step == SpecularStep.GreenLightSpecularColour)
-        {
-            float[][] specular = [[0f, 0f, 0f, 1f], [0.5f, 0.5f, 0.5f, 1f], [1f, 1f, 1f, 1f]];
-            Material(MaterialParameter.Specular, specular[index]);
-            GL.Material(MaterialFace.FrontAndBack, MaterialParameter.Shininess, 16.0f);
-        }
-        else
-        {
-            float[] shininess = [0.0f, 16.0f, 128.0f];
-            Material(MaterialParameter.Specular, [1f, 1f, 1f, 1f]);
-            GL.Material(MaterialFace.FrontAndBack, MaterialParameter.Shininess, shininess[index]);
-        }
     }
 }
 
@@ -198,9 +223,16 @@ public sealed class ColorTrackingDemo(ColorTrackingExample example) : MaterialTe
         }
     }
 
-    protected override void BeforeSphere(int index)
+    public override void Render()
     {
-        float[][] colours = [red, green, blue];
-        GL.Color3(colours[index][0], colours[index][1], colours[index][2]);
+        LoadCamera();
+        RenderGrid();
+
+        GL.Color3(1f, 0f, 0f); // Draw first sphere
+        RenderSphere(0);
+        GL.Color3(0f, 1f, 0f); // Draw second sphere
+        RenderSphere(1);
+        GL.Color3(0f, 0f, 1f); // Draw third sphere
+        RenderSphere(2);
     }
 }
