@@ -15,7 +15,8 @@ public readonly record struct PrimitiveVertex(float X, float Y, float Z, float N
 public static class Primitives
 {
     /// <summary>The book's <c>Cube()</c>: spans -1..1 on every axis, one flat normal per face,
-    /// texture coordinates 0..1 on every face (upright on the four side faces).</summary>
+    /// texture coordinates 0..1 on every face, v = 0 at the picture's top row (1.8.8), so a texture
+    /// stands upright on the four side faces.</summary>
     public static void Cube() => Emit(CubeTriangles());
 
     /// <summary>Same as <see cref="Cube"/>.</summary>
@@ -23,7 +24,8 @@ public static class Primitives
 
     /// <summary>The book's <c>DrawSphere(int ndiv = 2)</c>: a subdivided icosahedron of radius 1,
     /// 20·4^ndiv triangles, smooth normals (the unit position), spherical texture coordinates (u around Y,
-    /// v from the bottom pole up; triangles across the seam at -X carry u a little past 1, so use Repeat).</summary>
+    /// v = 0 at the top pole, the picture's top row as 1.8.8 has it, down to 1 at the bottom pole; triangles
+    /// across the seam at -X carry u a little past 1, so use Repeat).</summary>
     /// <exception cref="UserError">ndiv is negative or above <see cref="MaxSphereSubdivision"/>.</exception>
     public static void DrawSphere(int ndiv = 2) => Emit(SphereTriangles(ndiv));
 
@@ -45,7 +47,8 @@ public static class Primitives
     /// <summary>
     /// A flat square in the XZ plane at height <paramref name="y"/>, from -halfSize to +halfSize, facing +Y,
     /// split into 4^subdiv quads (two triangles each) so per-vertex lighting can show a light pool on it.
-    /// Texture coordinates run 0..1 across the whole square (u along +X, v along -Z).
+    /// Texture coordinates run 0..1 across the whole square: u along +X, v along +Z, so v = 0 (the picture's
+    /// top row, 1.8.8) is the far edge for a viewer on +Z looking down -Z.
     /// </summary>
     /// <exception cref="UserError">halfSize is not positive, or subdiv is outside 0..<see cref="MaxPlaneSubdivision"/>.</exception>
     public static void DrawPlane(float halfSize = 1.0f, float y = 0.0f, int subdiv = 0) =>
@@ -187,7 +190,8 @@ public static class Primitives
     static PrimitiveVertex[] BuildCube()
     {
         // Each face: outward normal n and in-face axes u, v with u × v = n, so (-u-v, +u-v, +u+v, -u+v)
-        // runs counter-clockwise seen from outside; the side faces have v = +Y so textures stand upright.
+        // runs counter-clockwise seen from outside; the side faces have v = +Y. Texture v runs the other
+        // way (1.8.8: v = 0 is the picture's top row), so the top edge gets v = 0 and the picture stands upright.
         (float[] n, float[] u, float[] v)[] faces =
         [
             ([0, 0, 1], [1, 0, 0], [0, 1, 0]),    // +Z front
@@ -202,7 +206,7 @@ public static class Primitives
         {
             PrimitiveVertex Corner(float a, float b) => new(
                 n[0] + a * u[0] + b * v[0], n[1] + a * u[1] + b * v[1], n[2] + a * u[2] + b * v[2],
-                n[0], n[1], n[2], (a + 1) * 0.5f, (b + 1) * 0.5f);
+                n[0], n[1], n[2], (a + 1) * 0.5f, (1 - b) * 0.5f);
             result.AddRange([Corner(-1, -1), Corner(1, -1), Corner(1, 1)]);
             result.AddRange([Corner(-1, -1), Corner(1, 1), Corner(-1, 1)]);
         }
@@ -254,7 +258,8 @@ public static class Primitives
 
     static void AddSphereTriangle(double[] a, double[] b, double[] c, List<PrimitiveVertex> result)
     {
-        // Spherical mapping: u = longitude around Y (0.5 at +X, the wrap at -X), v = latitude (0 at -Y).
+        // Spherical mapping: u = longitude around Y (0.5 at +X, the wrap at -X), v = latitude from 0 at +Y
+        // (the picture's top row, 1.8.8) to 1 at -Y.
         // A triangle that straddles the wrap gets its small u values lifted by 1, and a vertex at a pole
         // (where u is undefined) takes the mean u of the other two.
         double[] us = [Longitude(a), Longitude(b), Longitude(c)];
@@ -266,7 +271,7 @@ public static class Primitives
         for (int i = 0; i < 3; ++i)
         {
             var q = p[i];
-            float v = (float)(Math.Asin(Math.Clamp(q[1], -1, 1)) / Math.PI + 0.5);
+            float v = (float)(0.5 - Math.Asin(Math.Clamp(q[1], -1, 1)) / Math.PI);
             result.Add(new((float)q[0], (float)q[1], (float)q[2], (float)q[0], (float)q[1], (float)q[2], (float)us[i], v));
         }
     }
@@ -320,7 +325,7 @@ public static class Primitives
         PrimitiveVertex At(int i, int k)
         {
             float x = -halfSize + i * step, z = -halfSize + k * step;
-            return new(x, y, z, 0, 1, 0, (float)i / cells, 1 - (float)k / cells);
+            return new(x, y, z, 0, 1, 0, (float)i / cells, (float)k / cells);
         }
         for (int k = 0; k < cells; ++k)
         {

@@ -4,7 +4,7 @@ using NUnit.Framework;
 namespace Tests.Chapter08;
 
 /// <summary>
-/// The committed textures are exactly what <c>Tools/AssetGen</c> makes, and they keep what the demos rely
+/// The committed textures and meshes are exactly what <c>Tools/AssetGen</c> makes, and they keep what the demos rely
 /// on: the book's sizes, channels, atlas rectangles and transparent surroundings.
 /// </summary>
 [TestFixture]
@@ -22,8 +22,8 @@ public sealed class AssetTests
     [Test]
     public void CommittedAssetsAreByteIdenticalToTheGenerator()
     {
-        foreach (var (name, png) in AssetGen.Assets.All())
-            Assert.That(File.ReadAllBytes(Path.Combine(RepoAssets(), name)), Is.EqualTo(png),
+        foreach (var (name, bytes) in AssetGen.Assets.All())
+            Assert.That(File.ReadAllBytes(Path.Combine(RepoAssets(), name)), Is.EqualTo(bytes),
                 $"Assets/{name} differs from the generator: run `dotnet run --project Tools/AssetGen -- Assets`");
     }
 
@@ -32,7 +32,7 @@ public sealed class AssetTests
     {
         var first = AssetGen.Assets.All();
         var second = AssetGen.Assets.All();
-        for (int i = 0; i < first.Count; i++) Assert.That(second[i].Png, Is.EqualTo(first[i].Png), first[i].Name);
+        for (int i = 0; i < first.Count; i++) Assert.That(second[i].Bytes, Is.EqualTo(first[i].Bytes), first[i].Name);
     }
 
     [TestCase("crazy_taxi.png", 256, 256, 2)]

@@ -42,25 +42,28 @@ public sealed class SortingTests
     }
 
     static float HutDistance(int i, float seconds) =>
-        Vector3.Distance(SortingObjects.CameraAt(seconds), new Vector3(-1.8f + 1.2f * i, 1.5f, 0f));
+        Vector3.Distance(SortingObjects.CameraAt(seconds), SortingObjects.HutPosition(i));
 
     [Test]
-    public void TreeOrderIsWrongFromTheLeftAndRightFromTheRight()
+    public void TreeOrderIsNearToFarFromEveryPointOfTheSwing()
     {
-        float end = SortingObjects.SwingSeconds;
-        Assert.That(Enumerable.Range(0, 4).Select(i => HutDistance(i, 0f)), Is.Ordered.Ascending, "frame 0: left to right is near to far");
-        Assert.That(Enumerable.Range(0, 4).Select(i => HutDistance(i, end)), Is.Ordered.Descending, "frame 240: left to right is far to near");
+        // The huts are parallel planes one behind the other, so the right order is by depth; centre
+        // distance must agree with it over the whole swing, or the sort itself would be wrong somewhere.
+        for (int frame = 0; frame <= 240; frame += 10)
+            Assert.That(Enumerable.Range(0, SortingObjects.HutCount).Select(i => HutDistance(i, frame / 60f)), Is.Ordered.Ascending,
+                $"frame {frame}: tree order runs near to far, so drawn unsorted the nearest hut goes first");
+    }
 
-        var unsorted0 = TestRender.Frame("sorting-unsorted", 0);
-        var sorted0 = TestRender.Frame("sorting-sorted", 0);
+    [TestCase(0)]
+    [TestCase(120)]
+    public void SortingChangesThePictureWhereTheHutsOverlap(int frame)
+    {
+        var unsorted = TestRender.Frame("sorting-unsorted", frame);
+        var sorted = TestRender.Frame("sorting-sorted", frame);
         int differing = 0;
-        for (int y = 0; y < 300; y++)
-            for (int x = 0; x < 400; x++)
-                if (unsorted0[x, y] != sorted0[x, y]) differing++;
-        Assert.That(differing, Is.GreaterThan(300), "from the left, sorting changes the picture");
-
-        var unsorted240 = TestRender.Frame("sorting-unsorted", 240);
-        var sorted240 = TestRender.Frame("sorting-sorted", 240);
-        Assert.That(unsorted240.SameAs(sorted240), Is.True, "from the right, tree order is already far to near");
+        for (int y = 0; y < unsorted.Height; y++)
+            for (int x = 0; x < unsorted.Width; x++)
+                if (unsorted[x, y] != sorted[x, y]) differing++;
+        Assert.That(differing, Is.GreaterThan(unsorted.Width * unsorted.Height / 200), "the nearer huts cut holes in the ones behind unless sorted");
     }
 }

@@ -70,19 +70,66 @@ public class CullingTests
         Assert.That(camera.Frustum.ContainsSphere(new Vector3(0, 0, 12), 1.5f), Is.False, "behind the near plane by more than its radius");
     }
 
-    [Test]
-    public void Halfspace_scene_draws_the_head_until_the_camera_walks_past_it()
+    static bool IsHeadGreen((byte R, byte G, byte B, byte A) p) => p.G > 40 && p.R < 40 && p.B < 40;
+
+    /// <summary>Green head pixels in the main view, outside the map in the corner.</summary>
+    static int GreenInView(GameFramework.Imaging.RgbaImage image)
     {
-        static int Green(GameFramework.Imaging.RgbaImage image)
+        var (mx, my, mw, mh) = CullingMap.Viewport(image.Width, image.Height);
+        int top = image.Height - (my + mh), count = 0;
+        for (int y = 0; y < image.Height; y++)
+            for (int x = 0; x < image.Width; x++)
+                if (!(x >= mx && x < mx + mw && y >= top && y < top + mh) && IsHeadGreen(image[x, y])) count++;
+        return count;
+    }
+
+    [Test]
+    public void Halfspace_scene_culls_the_head_the_moment_its_centre_is_behind_though_half_of_it_is_on_screen()
+    {
+        int pixels = TestRender.Width * TestRender.Height;
+        // Brushing past: at frame 89 the centre is 0.12 in front of the camera plane, at 90 0.05 behind.
+        var before = new HalfspaceCullingExample();
+        Assert.That(GreenInView(TestRender.Frame(() => before, 89, TestRender.Width, TestRender.Height, Scenes.BrushPastTheHead)),
+            Is.GreaterThan(pixels / 10), "frame 89: the back of the head beside the camera is drawn");
+        Assert.That(before.Culled, Is.False);
+
+        var after = new HalfspaceCullingExample();
+        var culled = TestRender.Frame(() => after, 90, TestRender.Width, TestRender.Height, Scenes.BrushPastTheHead);
+        Assert.That(after.Culled, Is.True, "frame 90: the centre is behind the camera plane");
+        Assert.That(GreenInView(culled), Is.Zero, "frame 90: culled, nothing of the head is drawn");
+
+        // Without the test (the camera scene on the same walk) half of the head is still in view at frame 90.
+        var uncut = TestRender.Frame(() => new CameraExample(), 90, TestRender.Width, TestRender.Height, Scenes.BrushPastTheHead);
+        Assert.That(GreenInView(uncut), Is.GreaterThan(pixels / 40), "the camera scene draws the half of the head that is still in front");
+
+        // The map shows the culled head in red near its middle.
+        var (mx, my, mw, mh) = CullingMap.Viewport(culled.Width, culled.Height);
+        bool red = false;
+        for (int y = culled.Height - (my + mh); y < culled.Height - my; y++)
+            for (int x = mx; x < mx + mw; x++)
+                if (culled[x, y] is var (r, g, b, _) && r > 200 && g < 80 && b < 80) red = true;
+        Assert.That(red, Is.True, "the map marks the culled head red");
+    }
+
+    [Test]
+    public void The_books_centre_test_pops_a_head_that_is_half_on_screen_and_the_sphere_test_keeps_it()
+    {
+        // Frame 0, camera at (0,0,10): the head at (8,0,0) has its centre 0.3 outside the right plane (the
+        // edge is at x = 10 tan 30° 4/3 = 7.698), but its left half (x from 6.7) is on screen.
+        var point = new FrustumCullingExample();
+        var pointImage = TestRender.Frame(() => point, 0);
+        var sphereImage = TestRender.Frame("frustum-culling-sphere", 0);
+        var viewProjection = Matrix4.Perspective(60, 4f / 3f, 0.01f, 1000) * Matrix4.Translate(0, 0, -10);
+        foreach (var inside in new[] { new Vector3(7.25f, 0f, 0f), new Vector3(-7.25f, 0f, 0f) })
         {
-            int count = 0;
-            for (int y = 0; y < image.Height; y++)
-                for (int x = 0; x < image.Width; x++)
-                    if (image[x, y] is var (r, g, b, _) && g > 60 && r < 40 && b < 40) count++;
-            return count;
+            var ndc = Matrix4.MultiplyPoint(viewProjection, inside);
+            var (x, y) = TestRender.NdcToPixel(ndc.X, ndc.Y);
+            Assert.That(x, Is.InRange(0, TestRender.Width - 1), "the point is on screen");
+            Assert.That(IsHeadGreen(sphereImage[x, y]), Is.True, $"{inside} at ({x},{y}): the sphere test draws the half-visible head");
+            Assert.That(IsHeadGreen(pointImage[x, y]), Is.False, $"{inside} at ({x},{y}): the centre-point test culls it");
         }
-        Assert.That(Green(TestRender.Frame("halfspace-culling", 60)), Is.GreaterThan(2000), "halfway: the head is in view");
-        Assert.That(Green(TestRender.Frame("halfspace-culling", 90)), Is.Zero, "walked past: culled");
+        Assert.That(point.UsePointTest, Is.True, "the scene tests centres, as the book does");
+        Assert.That(point.Visible[FrustumCullingExample.Positions.ToList().FindIndex(p => p.X == 8 && p.Z == 0)], Is.False);
     }
 
     /// <summary>Culls with a 10° frustum but draws with the scene's 60° projection, so what it culls is visibly missing.</summary>
@@ -95,7 +142,7 @@ public class CullingTests
     public void Culled_heads_are_really_not_drawn()
     {
         var image = TestRender.Frame(() => new NarrowCulling(), 0, 400, 300);
-        var full = TestRender.Frame("frustum-culling", 0);
+        var full = TestRender.Frame("frustum-culling-sphere", 0);
         var viewProjection = Matrix4.Perspective(60, 4f / 3f, 0.01f, 1000) * Matrix4.Translate(0, 0, -10);
         static bool IsGreen((byte R, byte G, byte B, byte A) p) => p.G > 60 && p.R < 40 && p.B < 40;
         foreach (var head in new[] { new Vector3(-4, 0, 0), new Vector3(4, 0, 0), new Vector3(8, 0, 0), new Vector3(-8, 0, -4) })
@@ -133,18 +180,18 @@ public class CullingTests
         });
         Assert.That(expected, Is.InRange(3, 20), "the walk leaves a good part of the field outside");
 
-        var walked = new FrustumCullingExample();
+        var walked = new FrustumCullingExample(sphereTest: true);
         TestRender.Frame(() => walked, 90, 400, 300, Scripts.WalkPastTheHead);
         Assert.That(walked.CulledCount, Is.EqualTo(expected));
         Assert.That(walked.Visible.Count(v => !v), Is.EqualTo(walked.CulledCount));
 
-        var start = new FrustumCullingExample();
+        var start = new FrustumCullingExample(sphereTest: true);
         TestRender.Frame(() => start, 0);
         Assert.That(start.CulledCount, Is.Zero, "from (0,0,10) every head is at least partly in view");
 
-        var point = new FrustumCullingExample();
+        var point = new FrustumCullingExample(sphereTest: true);
         TestRender.Frame(() => point, 90, 400, 300, Scripts.WalkPastTheHead.Hold(Key.P, 1, 1));
-        Assert.That(point.UsePointTest, Is.True);
+        Assert.That(point.UsePointTest, Is.True, "P switches from the sphere test to the book's centre test");
         Assert.That(point.CulledCount, Is.GreaterThan(walked.CulledCount), "the centre-point test culls heads that straddle the edges");
     }
 }

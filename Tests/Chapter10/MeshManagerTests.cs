@@ -43,7 +43,7 @@ public class MeshManagerTests
         Assert.That(c, Is.Not.EqualTo(a));
         Assert.That(manager.GetReferenceCount(a), Is.EqualTo(2));
         Assert.That(manager.GetModel(a), Is.SameAs(manager.GetModel(b)));
-        Assert.That(manager.GetModel(a).VertexCount, Is.EqualTo(1056 * 3));
+        Assert.That(manager.GetModel(a).VertexCount, Is.EqualTo(996 * 3));
         Assert.That(manager.GetModel(c).VertexCount, Is.EqualTo(3));
         Assert.That(manager.LoadedCount, Is.EqualTo(2));
         manager.UnloadModel(a);

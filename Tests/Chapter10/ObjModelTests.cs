@@ -22,14 +22,14 @@ public class ObjModelTests
         using var context = new OffscreenContext(8, 8);
         var mesh = ObjLoader.Load(TestObjectAssetTests.AssetPath);
         var model = new ProbedModel(mesh);
-        Assert.That(model.FloatCounts, Is.EqualTo((1056 * 9, 1056 * 9, 0)));
-        Assert.That(model.VertexCount, Is.EqualTo(1056 * 3), "DrawArrays count is vertices: numVerts / 3");
+        Assert.That(model.FloatCounts, Is.EqualTo((996 * 9, 996 * 9, 0)));
+        Assert.That(model.VertexCount, Is.EqualTo(996 * 3), "DrawArrays count is vertices: numVerts / 3");
         GL.BindBuffer(BufferTarget.ArrayBuffer, model.VertexBuffer);
         GL.GetBufferParameter(BufferTarget.ArrayBuffer, BufferParameterName.BufferSize, out int bytes);
         var normalsInBuffer = new float[9];
-        GL.GetBufferSubData(BufferTarget.ArrayBuffer, new IntPtr(1056 * 9 * sizeof(float)), new IntPtr(9 * sizeof(float)), normalsInBuffer);
+        GL.GetBufferSubData(BufferTarget.ArrayBuffer, new IntPtr(996 * 9 * sizeof(float)), new IntPtr(9 * sizeof(float)), normalsInBuffer);
         GL.BindBuffer(BufferTarget.ArrayBuffer, 0);
-        Assert.That(bytes, Is.EqualTo(2 * 1056 * 9 * sizeof(float)));
+        Assert.That(bytes, Is.EqualTo(2 * 996 * 9 * sizeof(float)));
         Assert.That(normalsInBuffer, Is.EqualTo(mesh.Normals[..9]), "normals start right after the positions");
         model.Destroy();
         Assert.That(model.VertexBuffer, Is.EqualTo(-1));
@@ -73,10 +73,10 @@ public class ObjModelTests
         var image = TestRender.Frame("obj-model", frame);
         var centre = PixelOf(frame, Vector3.Zero);
         Assert.That(IsGreenLit(image[centre.X, centre.Y]), Is.True, $"head centre at {centre}: {image[centre.X, centre.Y]}");
-        // The ears stick out to +-1.38 in x; just beyond them is floor or sky, never green.
+        // The ears stick out to +-1.30 in x; just beyond them is floor or sky, never green.
         var beyond = PixelOf(frame, new Vector3(1.8f, 0.2f, 0));
         Assert.That(IsGreenLit(image[beyond.X, beyond.Y]), Is.False, $"beyond the ear at {beyond}");
-        var ear = PixelOf(frame, new Vector3(1.2f, 0.22f, 0));
+        var ear = PixelOf(frame, new Vector3(1.15f, 0.42f, 0));
         Assert.That(IsGreenLit(image[ear.X, ear.Y]), Is.True, $"the ear at {ear}");
     }
 

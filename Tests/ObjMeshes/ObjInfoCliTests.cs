@@ -10,8 +10,8 @@ public class ObjInfoCliTests
     {
         var result = Cli.Run("obj-info", TestObjectAssetTests.AssetPath);
         Assert.That(result.ExitCode, Is.EqualTo(0), result.Stderr);
-        Assert.That(result.Stdout, Does.Contain("vertices:            534"));
-        Assert.That(result.Stdout, Does.Contain("triangles:           1056 (from 1056 faces)"));
+        Assert.That(result.Stdout, Does.Contain("vertices:            514"));
+        Assert.That(result.Stdout, Does.Contain("triangles:           996 (from 996 faces)"));
         Assert.That(result.Stderr, Is.Empty);
     }
 

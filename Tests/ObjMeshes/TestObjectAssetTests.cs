@@ -76,4 +76,18 @@ public class TestObjectAssetTests
         Assert.That(ys.Max(), Is.InRange(0.9f, 1.0f));
         Assert.That(zs.Max(), Is.GreaterThan(-zs.Min() + 0.2f), "the snout sticks out toward +Z");
     }
+
+    [Test]
+    public void Has_a_face_eyes_brow_nose_and_ears()
+    {
+        var v = File.ReadLines(AssetPath).Where(l => l.StartsWith("v ")).Select(l => l.Split(' ')[1..].Select(c => float.Parse(c, System.Globalization.CultureInfo.InvariantCulture)).ToArray()).ToList();
+        // The skull alone (0.85 x 0.95 x 0.80) reaches z = 0.72 at the eyes and 0.70 at the brow: the features stand out of it.
+        foreach (float side in new[] { -1f, 1f })
+        {
+            Assert.That(v.Any(p => MathF.Abs(p[0] - side * 0.30f) < 0.08f && MathF.Abs(p[1] - 0.18f) < 0.08f && p[2] > 0.76f), Is.True, $"an eye bulging at x = {side * 0.30}");
+            Assert.That(v.Any(p => p[0] * side > 1.2f && p[1] > 0.2f), Is.True, $"an ear at x = {side * 1.3}, above the middle");
+        }
+        Assert.That(v.Any(p => MathF.Abs(p[0]) < 0.3f && p[1] > 0.40f && p[1] < 0.56f && p[2] > 0.76f), Is.True, "a brow ridge over the eyes");
+        Assert.That(v.Any(p => MathF.Abs(p[0]) < 0.1f && p[1] < 0f && p[2] > 1.0f), Is.True, "a nose at the front of the muzzle");
+    }
 }

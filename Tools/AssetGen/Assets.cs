@@ -11,14 +11,15 @@ namespace AssetGen;
 /// </summary>
 public static class Assets
 {
-    /// <summary>File name → PNG bytes, for every asset in <c>Assets/</c>.</summary>
-    public static IReadOnlyList<(string Name, byte[] Png)> All() =>
+    /// <summary>Path under <c>Assets/</c> → file bytes, for every asset: the textures here, the meshes of <see cref="Meshes"/>.</summary>
+    public static IReadOnlyList<(string Name, byte[] Bytes)> All() =>
     [
         ("crazy_taxi.png", EncodeRgb(CrazyTaxi())),
         ("houses.png", Png.Encode(Houses())),
         ("ui_atlas.png", Png.Encode(UiAtlas())),
         ("snow.png", Png.Encode(Snowflake())),
         ("checker.png", EncodeRgb(Checker())),
+        .. Meshes.All(),
     ];
 
     // The book's atlas rectangles (X, Y, W, H), top-left origin.

@@ -3,7 +3,7 @@ using GameFramework;
 namespace AssetGen;
 
 /// <summary>
-/// Regenerates the project's textures: <c>dotnet run --project Tools/AssetGen -- Assets</c> writes every PNG
+/// Regenerates the project's textures and meshes: <c>dotnet run --project Tools/AssetGen -- Assets</c> writes every file
 /// into the given folder; <c>--check</c> only compares and exits 1 when a file differs.
 /// </summary>
 public static class Program
@@ -20,18 +20,18 @@ public static class Program
         try
         {
             int differing = 0;
-            foreach (var (name, png) in Assets.All())
+            foreach (var (name, bytes) in Assets.All())
             {
                 var path = Path.Combine(folders[0], name);
                 if (check)
                 {
-                    bool same = File.Exists(path) && File.ReadAllBytes(path).AsSpan().SequenceEqual(png);
+                    bool same = File.Exists(path) && File.ReadAllBytes(path).AsSpan().SequenceEqual(bytes);
                     if (!same) differing++;
                     Console.WriteLine($"{(same ? "same" : "DIFFERS")}  {path}");
                     continue;
                 }
-                Directory.CreateDirectory(folders[0]);
-                File.WriteAllBytes(path, png);
+                Directory.CreateDirectory(Path.GetDirectoryName(path)!);
+                File.WriteAllBytes(path, bytes);
                 Console.WriteLine(path);
             }
             return differing == 0 ? 0 : 1;

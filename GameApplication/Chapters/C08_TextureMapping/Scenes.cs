@@ -45,9 +45,11 @@ public static class Scenes
         Planes("textured-planes-ui", TexturedPlanesStage.UI, "Implementing a simple UI",
             "On your own: RenderWorld, clear depth, pixel-perfect ortho, then the atlas's health bar top-left and Home, Help, FB anchored bottom-right.", exercise: true,
             section: "1.8.12.1", sectionTitle: "Implementing a simple UI"),
-        new("sorting-unsorted", "1.8.13", "Sorting Objects", "Transparent objects in tree order", () => new SortingObjects(sorted: false), [0, 240],
-            "The scene graph's two passes without sorting: seen from the left (frame 0) nearer huts are drawn first and cut into the ones behind; from the right (frame 240) tree order happens to be far to near."),
-        new("sorting-sorted", "1.8.13", "Sorting Objects", "Transparent objects sorted far to near", () => new SortingObjects(sorted: true), [0, 240],
-            "Opaque pass, then the transparent render commands bubble-sorted by distance to the camera (from the inverse view matrix), furthest first: correct from both sides."),
+        new("sorting-unsorted", "1.8.13", "Sorting Objects", "Transparent objects in tree order", () => new SortingObjects(sorted: false), [0, 120],
+            "The scene graph's two passes without sorting: the huts were added front to back, so the nearest is drawn first and its transparent texels write depth that cuts the huts behind it away, from the left (frame 0) and from the front (frame 120)."),
+        new("sorting-sorted", "1.8.13", "Sorting Objects", "Transparent objects sorted far to near", () => new SortingObjects(sorted: true), [0, 120],
+            "Opaque pass, then the transparent render commands bubble-sorted by distance to the camera (from the inverse view matrix), furthest first: every hut shows through the others' transparent texels.",
+            MustDiffer: [new(0, "sorting-unsorted", 0, "sorted far to near, no hut is cut by a nearer one drawn first"),
+                         new(120, "sorting-unsorted", 120, "sorted far to near, no hut is cut by a nearer one drawn first")]),
     ];
 }

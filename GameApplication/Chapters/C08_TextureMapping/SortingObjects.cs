@@ -6,11 +6,11 @@ namespace GameApplication.Chapters.C08_TextureMapping;
 
 /// <summary>
 /// 1.8.13 Sorting Objects: the book's scene-graph sketch at work. A taxi-textured cube (opaque) stands behind
-/// a row of four overlapping transparent hut planes at x = -1.8, -0.6, 0.6, 1.8; the camera swings from the left (-55°) to the
-/// right (+55°) over four seconds. The scene renders the opaque pass, then collects the transparent renderers
-/// and (when <paramref name="sorted"/>) bubble-sorts them far to near. Unsorted, they keep tree order
-/// (left to right), which is right only while the camera is on the right: from the left the nearer huts are
-/// drawn first and cut holes into the huts behind them.
+/// a file of four transparent hut planes, one behind the other (z = 1.5, 0.5, -0.5, -1.5, each a little further
+/// right), added to the tree front to back, the order you would write them; the camera swings from the left
+/// (-55°) to the right (+55°) over four seconds. The scene renders the opaque pass, then collects the
+/// transparent renderers and (when <paramref name="sorted"/>) bubble-sorts them far to near. Unsorted, the
+/// nearer huts are drawn first: their transparent texels write depth and cut the huts behind them away.
 /// </summary>
 public sealed class SortingObjects(bool sorted) : Game
 {
@@ -33,19 +33,24 @@ public sealed class SortingObjects(bool sorted) : Game
             (new Vector3(v.X, v.Y, v.Z), (Vector3?)new Vector3(v.NX, v.NY, v.NZ), (Vector2?)new Vector2(v.U, v.V))),
             TextureManager.Instance.GetGLHandle(taxi)));
 
-        // A parent holds the row, so each hut's world transform is row * hut.
+        // A parent holds the file of huts, so each hut's world transform is row * hut.
         var row = scene.Root.AddChild(new GameObject("Huts") { LocalTransform = Matrix4.Translate(0f, 1.5f, 0f) });
-        for (int i = 0; i < 4; i++)
+        for (int i = 0; i < HutCount; i++)
         {
             bool brown = i % 2 == 0;
             var hut = row.AddChild(new GameObject($"Hut {i}")
             {
-                LocalTransform = Matrix4.Translate(-1.8f + 1.2f * i, 0f, 0f) * Matrix4.Scale(3f * (brown ? 0.57f : 0.53f), 3f, 1f),
+                LocalTransform = Matrix4.Translate(HutPosition(i) - new Vector3(0f, 1.5f, 0f)) * Matrix4.Scale(3f * (brown ? 0.57f : 0.53f), 3f, 1f),
             });
             hut.AddComponent(new MeshRenderer(HutQuad(brown ? (0, 0, 186, 326) : (332, 0, 180, 336)),
                 TextureManager.Instance.GetGLHandle(houses), usingAlpha: true));
         }
     }
+
+    public const int HutCount = 4;
+
+    /// <summary>The centre of hut <paramref name="i"/> in world space: the nearest (z = 1.5) first, as the tree holds them.</summary>
+    public static Vector3 HutPosition(int i) => new(-0.6f + 0.4f * i, 1.5f, 1.5f - 1.0f * i);
 
     /// <summary>A unit square in the local XY plane facing +Z, UV'd to an atlas rectangle of houses.png.</summary>
     static IEnumerable<(Vector3, Vector3?, Vector2?)> HutQuad((int X, int Y, int W, int H) r)
@@ -70,7 +75,11 @@ public sealed class SortingObjects(bool sorted) : Game
     public override void Resize(int width, int height)
     {
         base.Resize(width, height);
-        TexturedPlanesWorld.SetProjection(width, height);
+        GL.MatrixMode(MatrixMode.Projection);
+        float aspect = (float)width / (float)height;
+        Matrix4 perspective = Matrix4.Perspective(60.0f, aspect, 0.01f, 1000.0f);
+        GL.LoadMatrix(Matrix4.Transpose(perspective).Matrix);
+        GL.MatrixMode(MatrixMode.Modelview);
     }
 
     public override void Update(float dTime)

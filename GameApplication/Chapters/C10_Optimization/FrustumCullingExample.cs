@@ -7,13 +7,15 @@ namespace GameApplication.Chapters.C10_Optimization;
 
 /// <summary>
 /// 1.10.5.2 Frustum Culling: 25 heads on a 5x5 grid 4 units apart, from the book's head at the origin
-/// back to z = -16 and out to x = ±8, each drawn only when it is inside
-/// the camera's six frustum planes. By default a head is tested as its bounding sphere (drawn while
-/// any of it can be on screen); P switches to the book's test of the centre point alone, under which
-/// heads at the screen's edges pop out while half of them is still in view. The console reports how
-/// many heads are culled whenever that changes.
+/// back to z = -16 and out to x = ±8, each drawn only when it is inside the camera's six frustum planes.
+/// By default a head is tested as the book tests it, by its centre point alone: the heads at x = ±8 in the
+/// front row have their centres just outside the side planes and pop out while half of them is still in
+/// view. P switches to a test of each head's bounding sphere (drawn while any of it can be on screen); the
+/// <c>frustum-culling-sphere</c> scene starts with it. The map in the corner (not in the book) shows the
+/// frustum's side planes and every head, red when culled; the console reports how many are culled whenever
+/// that changes.
 /// </summary>
-public class FrustumCullingExample : CameraExample
+public class FrustumCullingExample(bool sphereTest = false) : CameraExample
 {
     public const int GridSize = 5;
     public const float Spacing = 4.0f;
@@ -26,7 +28,7 @@ public class FrustumCullingExample : CameraExample
     bool[] visible = new bool[GridSize * GridSize];
     float radius;
 
-    public bool UsePointTest { get; set; }
+    public bool UsePointTest { get; set; } = !sphereTest;
     public int CulledCount { get; private set; } = -1;
     public IReadOnlyList<bool> Visible => visible;
 
@@ -76,5 +78,7 @@ public class FrustumCullingExample : CameraExample
             model.Render(true, false);
             GL.PopMatrix();
         }
+        CullingMap.Render(Width, Height, camera, model, Positions, visible, frustumPlanes: true,
+            new CullingMap.Area(-20f, 20f, -19f, 11f));
     }
 }
