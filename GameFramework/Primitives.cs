@@ -19,14 +19,11 @@ public static class Primitives
     /// stands upright on the four side faces.</summary>
     public static void Cube() => Emit(CubeTriangles());
 
-    /// <summary>Same as <see cref="Cube"/>.</summary>
-    public static void DrawCube() => Cube();
-
     /// <summary>The book's <c>DrawSphere(int ndiv = 2)</c>: a subdivided icosahedron of radius 1,
     /// 20·4^ndiv triangles, smooth normals (the unit position), spherical texture coordinates (u around Y,
     /// v = 0 at the top pole, the picture's top row as 1.8.8 has it, down to 1 at the bottom pole; triangles
     /// across the seam at -X carry u a little past 1, so use Repeat).</summary>
-    /// <exception cref="UserError">ndiv is negative or above <see cref="MaxSphereSubdivision"/>.</exception>
+    /// <exception cref="ArgumentOutOfRangeException">ndiv is negative or above <see cref="MaxSphereSubdivision"/>.</exception>
     public static void DrawSphere(int ndiv = 2) => Emit(SphereTriangles(ndiv));
 
     /// <summary>
@@ -36,13 +33,9 @@ public static class Primitives
     /// radius), <paramref name="numc"/> the sides of the tube's cross-section, <paramref name="numt"/> the
     /// segments around the ring. Normals are the true tube normals, not the normalised position.
     /// </summary>
-    /// <exception cref="UserError">A radius is not positive, or numc &lt; 3, or numt &lt; 3.</exception>
+    /// <exception cref="ArgumentOutOfRangeException">A radius is not positive, or numc &lt; 3, or numt &lt; 3.</exception>
     public static void Torus(float ringRadius = 0.2f, float tubeRadius = 0.8f, int numc = 6, int numt = 12) =>
         Emit(TorusTriangles(ringRadius, tubeRadius, numc, numt));
-
-    /// <summary>Same as <see cref="Torus"/>.</summary>
-    public static void DrawTorus(float ringRadius = 0.2f, float tubeRadius = 0.8f, int numc = 6, int numt = 12) =>
-        Torus(ringRadius, tubeRadius, numc, numt);
 
     /// <summary>
     /// A flat square in the XZ plane at height <paramref name="y"/>, from -halfSize to +halfSize, facing +Y,
@@ -50,74 +43,9 @@ public static class Primitives
     /// Texture coordinates run 0..1 across the whole square: u along +X, v along +Z, so v = 0 (the picture's
     /// top row, 1.8.8) is the far edge for a viewer on +Z looking down -Z.
     /// </summary>
-    /// <exception cref="UserError">halfSize is not positive, or subdiv is outside 0..<see cref="MaxPlaneSubdivision"/>.</exception>
+    /// <exception cref="ArgumentOutOfRangeException">halfSize is not positive, or subdiv is outside 0..<see cref="MaxPlaneSubdivision"/>.</exception>
     public static void DrawPlane(float halfSize = 1.0f, float y = 0.0f, int subdiv = 0) =>
         Emit(PlaneTriangles(halfSize, y, subdiv));
-
-    /// <summary>
-    /// The solid part of the book's <c>Grid</c> (1.6.5 "Grid changes" and the Point Light section's
-    /// <c>SubdivideQuad</c>): <c>GL.Color3(0.4, 0.4, 0.4)</c>, then the 20×20 floor at y = -0.01 (just under
-    /// the grid lines) with normal +Y, split into 4^subdiv quads.
-    /// </summary>
-    public static void DrawSolidGrid(int subdiv = 0)
-    {
-        GL.Color3(0.4f, 0.4f, 0.4f);
-        DrawPlane(10.0f, -0.01f, subdiv);
-    }
-
-    /// <summary>
-    /// The line part of the book's <c>Grid</c> (1.5.3): grey lines on the XZ plane at -10, -9.5 … 9.5 in X
-    /// and in Z, each from -10 to 10. As in the book the loops stop before 40, so there is no line at +10.
-    /// No normal is set: in a lit scene the lines take the current normal (the floor's +Y after
-    /// <see cref="DrawSolidGrid"/>), as the book's do.
-    /// </summary>
-    public static void DrawGridLines()
-    {
-        GL.Color3(0.5f, 0.5f, 0.5f);
-        GL.Begin(PrimitiveType.Lines);
-        for (int x = 0; x < 40; ++x)
-        {
-            float xPos = x * 0.5f - 10.0f;
-            GL.Vertex3(xPos, 0.0f, -10.0f);
-            GL.Vertex3(xPos, 0.0f, 10.0f);
-        }
-        for (int z = 0; z < 40; ++z)
-        {
-            float zPos = z * 0.5f - 10.0f;
-            GL.Vertex3(-10.0f, 0.0f, zPos);
-            GL.Vertex3(10.0f, 0.0f, zPos);
-        }
-        GL.End();
-    }
-
-    /// <summary>The world basis vectors, each 1 long from the origin: X red, Y green, Z blue. Leaves the
-    /// current colour blue, like the book's grid.</summary>
-    public static void DrawAxes()
-    {
-        GL.Begin(PrimitiveType.Lines);
-        GL.Color3(1.0f, 0.0f, 0.0f);
-        GL.Vertex3(0.0f, 0.0f, 0.0f);
-        GL.Vertex3(1.0f, 0.0f, 0.0f);
-        GL.Color3(0.0f, 1.0f, 0.0f);
-        GL.Vertex3(0.0f, 0.0f, 0.0f);
-        GL.Vertex3(0.0f, 1.0f, 0.0f);
-        GL.Color3(0.0f, 0.0f, 1.0f);
-        GL.Vertex3(0.0f, 0.0f, 0.0f);
-        GL.Vertex3(0.0f, 0.0f, 1.0f);
-        GL.End();
-    }
-
-    /// <summary>
-    /// The book's whole <c>Grid.Render(int subdiv)</c> in one call: the solid floor when
-    /// <paramref name="solid"/> (<see cref="DrawSolidGrid"/>), then <see cref="DrawGridLines"/> and
-    /// <see cref="DrawAxes"/>.
-    /// </summary>
-    public static void DrawGrid(bool solid = false, int subdiv = 0)
-    {
-        if (solid) DrawSolidGrid(subdiv);
-        DrawGridLines();
-        DrawAxes();
-    }
 
     public const int MaxSphereSubdivision = 7;
     public const int MaxPlaneSubdivision = 9;
@@ -149,21 +77,21 @@ public static class Primitives
         lock (cacheLock) return cube ??= BuildCube();
     }
 
-    /// <exception cref="UserError">ndiv is negative or above <see cref="MaxSphereSubdivision"/>.</exception>
+    /// <exception cref="ArgumentOutOfRangeException">ndiv is negative or above <see cref="MaxSphereSubdivision"/>.</exception>
     public static IReadOnlyList<PrimitiveVertex> SphereTriangles(int ndiv = 2)
     {
         if (ndiv < 0 || ndiv > MaxSphereSubdivision)
-            throw new UserError($"Primitives.DrawSphere: ndiv {ndiv} is outside 0..{MaxSphereSubdivision} (20·4^ndiv triangles)");
+            throw new ArgumentOutOfRangeException(nameof(ndiv), $"Primitives.DrawSphere: ndiv {ndiv} is outside 0..{MaxSphereSubdivision} (20·4^ndiv triangles)");
         lock (cacheLock) return spheres[ndiv] ??= BuildSphere(ndiv);
     }
 
-    /// <exception cref="UserError">A radius is not positive, or numc &lt; 3, or numt &lt; 3.</exception>
+    /// <exception cref="ArgumentOutOfRangeException">A radius is not positive, or numc &lt; 3, or numt &lt; 3.</exception>
     public static IReadOnlyList<PrimitiveVertex> TorusTriangles(float ringRadius = 0.2f, float tubeRadius = 0.8f, int numc = 6, int numt = 12)
     {
         if (!(ringRadius > 0) || !(tubeRadius > 0))
-            throw new UserError($"Primitives.Torus: ringRadius {ringRadius} and tubeRadius {tubeRadius} must both be positive");
+            throw new ArgumentOutOfRangeException(ringRadius > 0 ? nameof(tubeRadius) : nameof(ringRadius), $"Primitives.Torus: ringRadius {ringRadius} and tubeRadius {tubeRadius} must both be positive");
         if (numc < 3 || numt < 3)
-            throw new UserError($"Primitives.Torus: numc {numc} and numt {numt} must both be at least 3");
+            throw new ArgumentOutOfRangeException(numc < 3 ? nameof(numc) : nameof(numt), $"Primitives.Torus: numc {numc} and numt {numt} must both be at least 3");
         lock (cacheLock)
         {
             var key = (ringRadius, tubeRadius, numc, numt);
@@ -172,13 +100,13 @@ public static class Primitives
         }
     }
 
-    /// <exception cref="UserError">halfSize is not positive, or subdiv is outside 0..<see cref="MaxPlaneSubdivision"/>.</exception>
+    /// <exception cref="ArgumentOutOfRangeException">halfSize is not positive, or subdiv is outside 0..<see cref="MaxPlaneSubdivision"/>.</exception>
     public static IReadOnlyList<PrimitiveVertex> PlaneTriangles(float halfSize = 1.0f, float y = 0.0f, int subdiv = 0)
     {
         if (!(halfSize > 0))
-            throw new UserError($"Primitives.DrawPlane: halfSize {halfSize} must be positive");
+            throw new ArgumentOutOfRangeException(nameof(halfSize), $"Primitives.DrawPlane: halfSize {halfSize} must be positive");
         if (subdiv < 0 || subdiv > MaxPlaneSubdivision)
-            throw new UserError($"Primitives.DrawPlane: subdiv {subdiv} is outside 0..{MaxPlaneSubdivision} (4^subdiv quads)");
+            throw new ArgumentOutOfRangeException(nameof(subdiv), $"Primitives.DrawPlane: subdiv {subdiv} is outside 0..{MaxPlaneSubdivision} (4^subdiv quads)");
         lock (cacheLock)
         {
             var key = (halfSize, y, subdiv);
