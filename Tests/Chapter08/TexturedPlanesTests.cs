@@ -12,7 +12,7 @@ namespace Tests.Chapter08;
 [TestFixture]
 public sealed class TexturedPlanesTests
 {
-    static readonly Matrix4 View = TexturedPlanesWorld.View;
+    static readonly Matrix4 View = TexturedPlanes.View;
     static RgbaImage taxi = null!, houses = null!, atlas = null!;
 
     [OneTimeSetUp]
@@ -27,9 +27,9 @@ public sealed class TexturedPlanesTests
     static Vector3 TaxiPoint(float u, float v) => new(1f, 4f - 4f * v, -2f + 4f * u);
 
     /// <summary>The world point of house 1's plane at local (x, y) in -0.5..0.5, by the scene's transform chain.</summary>
-    static Matrix4 House1Model => Matrix4.Translate(TexturedPlanesWorld.House1Position) * Matrix4.AngleAxis(-130f, 0f, 1f, 0f)
+    static Matrix4 House1Model => Matrix4.Translate(TexturedPlanesWhiteHouses.House1Position) * Matrix4.AngleAxis(-130f, 0f, 1f, 0f)
         * Matrix4.Scale(0.57f, 1f, 1f) * Matrix4.Scale(3f);
-    static Matrix4 House2Model => Matrix4.Translate(TexturedPlanesWorld.House2Position) * Matrix4.AngleAxis(-130f, 0f, 1f, 0f)
+    static Matrix4 House2Model => Matrix4.Translate(TexturedPlanesWhiteHouses.House2Position) * Matrix4.AngleAxis(-130f, 0f, 1f, 0f)
         * Matrix4.Scale(0.53f, 1f, 1f) * Matrix4.Scale(3f);
 
     static (int X, int Y) Pixel(Vector3 p, Matrix4? model = null) => Projector.ToPixelIndex(p, View, model: model);
@@ -106,8 +106,8 @@ public sealed class TexturedPlanesTests
         var wrong = TestRender.Frame("textured-planes-7-wrong-order", 0);
         var sorted = TestRender.Frame("textured-planes-8-sorted", 0);
         Assert.That(sorted.SameAs(right), Is.True, "sorting by distance draws house 1 (8.5 away) before house 2 (6.4 away), as S6");
-        Assert.That(Vector3.Distance(TexturedPlanesWorld.CameraPosition, TexturedPlanesWorld.House1Position),
-            Is.GreaterThan(Vector3.Distance(TexturedPlanesWorld.CameraPosition, TexturedPlanesWorld.House2Position)));
+        Assert.That(Vector3.Distance(TexturedPlanes.CameraPosition, TexturedPlanesWhiteHouses.House1Position),
+            Is.GreaterThan(Vector3.Distance(TexturedPlanes.CameraPosition, TexturedPlanesWhiteHouses.House2Position)));
 
         var nearQuad = QuadOnScreen(House2Model);
         int differing = 0, outside = 0;
@@ -151,7 +151,7 @@ public sealed class TexturedPlanesTests
     {
         foreach (var (width, height) in new[] { (400, 300), (800, 600) })
         {
-            var image = TestRender.Frame(() => new TexturedPlanes(TexturedPlanesStage.UI), 0, width, height);
+            var image = TestRender.Frame(() => new TexturedPlanesUI(), 0, width, height);
             int top = height - 10 - 92;
             var buttons = new[] { (Left: width - 10 - 92 - 10 - 92 - 10 - 92, X: 16, Y: 104), (Left: width - 10 - 92 - 10 - 92, X: 120, Y: 104), (Left: width - 10 - 92, X: 230, Y: 102) };
             foreach (var b in buttons)

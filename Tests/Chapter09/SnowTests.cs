@@ -125,7 +125,7 @@ public class SnowRenderTests
 {
     static (int X, int Y) PixelOf(Vector3 world)
     {
-        var viewProjection = Matrix4.Perspective(60, 4f / 3f, 0.01f, 1000) * TexturedPlanesWorld.View;
+        var viewProjection = Matrix4.Perspective(60, 4f / 3f, 0.01f, 1000) * TexturedPlanes.View;
         var ndc = Matrix4.MultiplyPoint(viewProjection, world);
         return TestRender.NdcToPixel(ndc.X, ndc.Y);
     }

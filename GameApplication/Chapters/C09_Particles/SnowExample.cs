@@ -9,24 +9,17 @@ namespace GameApplication.Chapters.C09_Particles;
 /// flakes in the 10x10x10 box from the origin, drawn after the world and before the UI. It takes about
 /// six seconds for the snow to reach the ground and fill the box.
 /// </summary>
-public class SnowExample : Game
+public class SnowExample : TexturedPlanesUI
 {
-    readonly TexturedPlanesWorld world = new(TexturedPlanesStage.UI);
     SnowstormParticleSystem snow = null!;
 
     public SnowstormParticleSystem Snow => snow;
 
     public override void Initialize()
     {
-        TextureManager.Instance.Initialize();
-        world.Initialize();
+        base.Initialize();
+        TextureManager.Instance.Initialize(); // the particle system loads its flake through the manager
         snow = new SnowstormParticleSystem(5000, new Vector3(0f, 0f, 0f), new Vector3(10f, 10f, 10f));
-    }
-
-    public override void Resize(int width, int height)
-    {
-        base.Resize(width, height);
-        TexturedPlanesWorld.SetProjection(width, height);
     }
 
     public override void Update(float dTime)
@@ -34,18 +27,16 @@ public class SnowExample : Game
         snow.Update(dTime);
     }
 
-    public override void Render()
+    protected override void RenderWorld()
     {
-        TexturedPlanesWorld.LoadView();
-        world.RenderWorld();
-        snow.Render();
-        world.RenderUI(Width, Height);
+        base.RenderWorld();
+        snow.Render(); // after the world, before the UI
     }
 
     public override void Shutdown()
     {
         snow.Shutdown();
-        world.Shutdown();
         TextureManager.Instance.Shutdown();
+        base.Shutdown();
     }
 }

@@ -12,11 +12,13 @@ namespace GameApplication.Chapters.C09_Particles;
 /// </summary>
 public class SnowstormParticleSystem : ParticleSystem
 {
-    public static Vector3 SNOWFLAKE_VELOCITY = new Vector3(0f, -2f, 0f);
-    public static Vector3 VELOCITY_VARIATION = new Vector3(0.2f, 0.5f, 0.2f);
-    public static float SNOWFLAKE_SIZE = 0.25f;
-    public static float SIZE_DELTA = 0.25f;
-    public static float SNOWFLAKE_PER_SEC = 500;
+    // The book's "public static" defaults and ranges. They are constants: a writable static would let one
+    // scene's change leak into every other snowstorm (and into the next test).
+    public static readonly Vector3 SNOWFLAKE_VELOCITY = new Vector3(0f, -2f, 0f);
+    public static readonly Vector3 VELOCITY_VARIATION = new Vector3(0.2f, 0.5f, 0.2f);
+    public const float SNOWFLAKE_SIZE = 0.25f;
+    public const float SIZE_DELTA = 0.25f;
+    public const float SNOWFLAKE_PER_SEC = 500;
 
     protected float height;
     protected float width;

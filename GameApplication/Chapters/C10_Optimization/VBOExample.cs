@@ -19,13 +19,43 @@ public class VBOExample : Game
 
     public override void Initialize()
     {
-        // Consecutive layout: all 24 position floats, then all 24 colour floats.
-        float[] vertexData = [.. DrawElementsExample.CubeVertices, .. DrawElementsExample.CubeColors];
-        uint[] indexData = DrawElementsExample.CubeIndices;
+        // The arrays are local, as the book makes them: once the data is in GPU memory the CPU copies can go.
+        // Consecutive layout: all 8 positions (24 floats), then all 8 colours (24 floats).
+        float[] vertexData =
+        [
+            -1.0f, -1.0f, 1.0f,  // V1
+            1.0f, -1.0f, 1.0f,   // V2
+            1.0f, 1.0f, 1.0f,    // V3
+            -1.0f, 1.0f, 1.0f,   // V4
+            -1.0f, -1.0f, -1.0f, // V5
+            1.0f, -1.0f, -1.0f,  // V6
+            1.0f, 1.0f, -1.0f,   // V7
+            -1.0f, 1.0f, -1.0f,  // V8
+            1.0f, 0.0f, 0.0f,    // V1 red
+            0.0f, 1.0f, 0.0f,    // V2 green
+            0.0f, 0.0f, 1.0f,    // V3 blue
+            1.0f, 1.0f, 1.0f,    // V4 white
+            1.0f, 0.0f, 0.0f,    // V5 red
+            0.0f, 1.0f, 0.0f,    // V6 green
+            0.0f, 0.0f, 1.0f,    // V7 blue
+            1.0f, 1.0f, 1.0f,    // V8 white
+        ];
+        uint[] indexData =
+        [
+            0, 1, 2, 2, 3, 0, // +Z
+            1, 5, 6, 6, 2, 1, // +X
+            7, 6, 5, 5, 4, 7, // -Z
+            4, 0, 3, 3, 7, 4, // -X
+            4, 5, 1, 1, 0, 4, // -Y
+            3, 2, 6, 6, 7, 3, // +Y
+        ];
         numIndices = indexData.Length;
 
         vertexBuffer = GL.GenBuffer();
         GL.BindBuffer(BufferTarget.ArrayBuffer, vertexBuffer);
+        // The book's review passes DynamicDraw here; StaticDraw is the hint its own text gives for data that is
+        // written once and drawn every frame, as this cube is. The hint only guides where the driver keeps the
+        // buffer: the picture is the same either way.
         GL.BufferData(BufferTarget.ArrayBuffer, new IntPtr(vertexData.Length * sizeof(float)), vertexData, BufferUsageHint.StaticDraw);
 
         indexBuffer = GL.GenBuffer();
