@@ -20,6 +20,7 @@ public static class Assets
         ("snow.png", Png.Encode(Snowflake())),
         ("checker.png", EncodeRgb(Checker())),
         ("font.png", Png.Encode(Font.Sheet())),
+        .. SurfaceAssets.All().Select(a => (a.Name, a.Alpha ? Png.Encode(a.Image) : EncodeRgb(a.Image))),
         .. Meshes.All(),
     ];
 
