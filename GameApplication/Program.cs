@@ -23,6 +23,7 @@ public static class Program
         // would print 98,750 % and parse 0,5).
         CultureInfo.DefaultThreadCurrentCulture = CultureInfo.DefaultThreadCurrentUICulture = CultureInfo.InvariantCulture;
         CultureInfo.CurrentCulture = CultureInfo.CurrentUICulture = CultureInfo.InvariantCulture;
+        Interrupt.Install();
         return Run(args, Console.Out, Console.Error);
     }
 
@@ -38,7 +39,8 @@ public static class Program
                 stderr.WriteLine("Run with --help for usage.");
                 return ExitCodes.Usage;
             }
-            return parsed.Invoke(new InvocationConfiguration { EnableDefaultExceptionHandler = false, Output = stdout, Error = stderr });
+            // Ctrl+C is Interrupt's (it stops every command at once), not System.CommandLine's (which only cancels a token).
+            return parsed.Invoke(new InvocationConfiguration { EnableDefaultExceptionHandler = false, ProcessTerminationTimeout = null, Output = stdout, Error = stderr });
         }
         catch (Exception e) when (ExitCodes.Of(e) is int code)
         {
@@ -58,7 +60,7 @@ public static class Program
 
         var ids = new Argument<string[]>("ids") { Description = "Scene ids (see `list`).", Arity = ArgumentArity.ZeroOrMore };
         var all = new Option<bool>("--all") { Description = "Render every scene." };
-        var frames = new Option<int[]>("--frame") { Description = "Frame to render (repeatable); default: the scene's golden frames." };
+        var frames = OptionValues.Ints("--frame", "Frame to render (repeatable); default: the scene's golden frames", 0, OptionValues.MaxFrame);
         var size = new Option<string>("--size") { Description = "Image size WxH.", DefaultValueFactory = _ => DefaultSize };
         var outDir = new Option<string>("--out") { Description = "Output folder; frames go to DIR/<id>/frame-<N>.png.", DefaultValueFactory = _ => "renders" };
         var render = new Command("render", "Render scenes offscreen (OSMesa) to PNG. `render --all --out Tests/Goldens` re-blesses every golden.")
@@ -67,7 +69,7 @@ public static class Program
         root.Subcommands.Add(render);
 
         var windowId = new Argument<string?>("id") { Description = "Scene to open (default: the first).", Arity = ArgumentArity.ZeroOrOne };
-        var windowFrames = new Option<int?>("--frames") { Description = "Run this many fixed 1/60 s frames, save the last with --screenshot, and exit." };
+        var windowFrames = OptionValues.OptionalInt("--frames", "Run this many fixed 1/60 s frames, save the last with --screenshot, and exit", 1, OptionValues.MaxFrame);
         var screenshot = new Option<string?>("--screenshot") { Description = "PNG file for the last frame (with --frames)." };
         var window = new Command("window", "Open the window on a scene.") { windowId, windowFrames, screenshot };
         window.SetAction(r => Window(r.GetValue(windowId), r.GetValue(windowFrames), r.GetValue(screenshot)));
@@ -88,24 +90,25 @@ public static class Program
 
     public static string FormatListLine(SceneInfo s) => $"{s.Id,-32}  {s.Section,-8}  {s.Title}{(s.IsExercise ? "  *exercise" : "")}";
 
-    /// <exception cref="UserError">Not of the form WxH with positive numbers.</exception>
+    /// <exception cref="UserError">Not of the form WxH with sides in 1..<see cref="OffscreenContext.MaxSize"/>.</exception>
     public static (int Width, int Height) ParseSize(string text)
     {
         var parts = text.ToLowerInvariant().Split('x');
-        if (parts.Length == 2 && int.TryParse(parts[0], out int w) && int.TryParse(parts[1], out int h))
+        if (parts.Length == 2 && int.TryParse(parts[0], NumberStyles.None, CultureInfo.InvariantCulture, out int w)
+            && int.TryParse(parts[1], NumberStyles.None, CultureInfo.InvariantCulture, out int h))
         {
-            OffscreenContext.CheckSize(w, h);
+            if (w < 1 || h < 1 || w > OffscreenContext.MaxSize || h > OffscreenContext.MaxSize)
+                throw new UserError($"--size {text}: width and height must be 1..{OffscreenContext.MaxSize}");
             return (w, h);
         }
-        throw new UserError($"--size '{text}' is not WxH (for example {DefaultSize})");
+        throw new UserError($"--size '{ExitCodes.OneLine(text)}' is not WxH (for example {DefaultSize})");
     }
 
     static int Render(string[] ids, bool all, int[] frames, (int Width, int Height) size, string outDir)
     {
         if (all == ids.Length > 0) throw new UserError("give scene ids or --all (not both, not neither)");
         var scenes = all ? SceneCatalog.All.ToList() : ids.Select(SceneCatalog.Find).ToList();
-        foreach (var frame in frames)
-            if (frame < 0) throw new UserError($"--frame {frame} is negative");
+        OptionValues.CheckOutput("--out", outDir, isFolder: true);
         using var progress = new Progress("render", scenes.Sum(s => (frames.Length > 0 ? frames : s.GoldenFrames).Distinct().Count()));
         foreach (var scene in scenes)
         {
@@ -124,8 +127,12 @@ public static class Program
     static int Window(string? id, int? frames, string? screenshot)
     {
         var scene = id == null ? SceneCatalog.All[0] : SceneCatalog.Find(id);
-        if (frames == null) return RunWindow(scene);
-        if (frames < 1) throw new UserError($"--frames {frames} must be at least 1");
+        if (screenshot != null) OptionValues.CheckOutput("--screenshot", screenshot, isFolder: false);
+        if (frames == null)
+        {
+            if (screenshot != null) throw new UserError("--screenshot needs --frames N (the frame to save)");
+            return RunWindow(scene);
+        }
         if (screenshot == null) throw new UserError("--frames needs --screenshot FILE");
         using var window = MainGameWindow.Open(scene);
         var image = window.RunFrames(frames.Value, null);

@@ -69,7 +69,10 @@ public sealed class MeshManager
     /// <param name="path">Relative to the application folder (e.g. <c>Assets/Meshes/test_object.obj</c>) or absolute.</param>
     /// <returns>The mesh's handle for <see cref="GetModel"/> and <see cref="UnloadModel"/>.</returns>
     /// <exception cref="InvalidDataException">The file is missing or not valid OBJ; the message names file and line.</exception>
-    public int LoadModel(string path)
+    public int LoadModel(string path) => LoadModel(path, null);
+
+    /// <summary>As <see cref="LoadModel(string)"/>, with the file already read (by a caller that reported its errors first): it is not read again.</summary>
+    public int LoadModel(string path, ObjMesh? alreadyRead)
     {
         InitCheck(nameof(LoadModel));
         if (string.IsNullOrEmpty(path)) throw new ArgumentException("mesh path is null or empty", nameof(path));
@@ -84,7 +87,7 @@ public sealed class MeshManager
             }
         }
 
-        var mesh = new MeshInstance { Model = new OBJModel(fullPath), Path = fullPath, RefCount = 1 };
+        var mesh = new MeshInstance { Model = alreadyRead != null ? new OBJModel(alreadyRead) : new OBJModel(fullPath), Path = fullPath, RefCount = 1 };
         int free = managedMeshes.IndexOf(null);
         if (free >= 0)
         {

@@ -69,20 +69,60 @@ public static class ObjLoader
         using (reader) return Parse(reader, path);
     }
 
+    /// <summary>The longest line read, in characters: a face of thousands of corners fits; a binary file or /dev/zero does not.</summary>
+    public const int MaxLineLength = 65_536;
+    /// <summary>The most characters read from one file (1 GiB of ASCII).</summary>
+    public const long MaxFileLength = 1L << 30;
+    /// <summary>The most <c>v</c>, <c>vt</c> or <c>vn</c> statements (each kind) and the most triangles: about 1 GB of
+    /// flattened vertex data at most, and every count and byte size that reaches GL fits an <c>int</c>.</summary>
+    public const int MaxElements = 5_000_000, MaxTriangles = 5_000_000;
+
     /// <summary>Parses OBJ text; <paramref name="fileName"/> is only used in error messages.</summary>
-    /// <exception cref="InvalidDataException">A line is not valid OBJ.</exception>
+    /// <exception cref="InvalidDataException">A line is not valid OBJ, or a limit above is passed.</exception>
     public static ObjMesh Parse(TextReader reader, string fileName)
     {
         var state = new ParseState(fileName);
-        // The book's loop skipped short lines with `continue` before reading the next one and so
-        // never ended; reading in the loop condition cannot make that mistake.
-        string? line;
-        while ((line = reader.ReadLine()) != null)
+        // The book's loop skipped short lines with `continue` before reading the next one and so never
+        // ended; here the lines come from one loop over the text, read in blocks, so that a line without
+        // end (a binary file, /dev/zero) is an error after MaxLineLength characters, not all memory.
+        var block = new char[16_384];
+        var line = new System.Text.StringBuilder();
+        long read = 0;
+        bool afterCarriageReturn = false;
+        for (int n; (n = reader.Read(block, 0, block.Length)) > 0;)
+        {
+            read += n;
+            if (read > MaxFileLength) throw state.ErrorAtNextLine($"the file is longer than {MaxFileLength} characters");
+            int start = 0;
+            for (int i = 0; i < n; i++)
+            {
+                char c = block[i];
+                if (c != '\n' && c != '\r') continue;
+                bool secondHalfOfCrLf = afterCarriageReturn && c == '\n' && i == start && line.Length == 0;
+                afterCarriageReturn = c == '\r';
+                if (secondHalfOfCrLf) { start = i + 1; continue; }
+                Append(state, line, block.AsSpan(start, i - start));
+                state.LineNumber++;
+                state.ParseLine(line.ToString());
+                line.Clear();
+                start = i + 1;
+            }
+            if (start < n) afterCarriageReturn = false;
+            Append(state, line, block.AsSpan(start, n - start));
+        }
+        if (line.Length > 0)
         {
             state.LineNumber++;
-            state.ParseLine(line);
+            state.ParseLine(line.ToString());
         }
         return state.Finish();
+    }
+
+    static void Append(ParseState state, System.Text.StringBuilder line, ReadOnlySpan<char> text)
+    {
+        if (line.Length + text.Length > MaxLineLength)
+            throw state.ErrorAtNextLine($"the line is longer than {MaxLineLength} characters (is this an OBJ text file?)");
+        line.Append(text);
     }
 
     public static ObjMesh Parse(string text, string fileName) => Parse(new StringReader(text), fileName);
@@ -97,6 +137,9 @@ public static class ObjLoader
         int formLine;
 
         InvalidDataException Error(string message) => new($"{fileName}:{LineNumber}: {message}");
+
+        /// <summary>An error in the line being read (not yet counted).</summary>
+        public InvalidDataException ErrorAtNextLine(string message) => new($"{fileName}:{LineNumber + 1}: {message}");
 
         public void ParseLine(string line)
         {
@@ -122,6 +165,8 @@ public static class ObjLoader
         void ReadFloats(string[] words, int min, int max, string form, List<float> into, int keep)
         {
             int count = words.Length - 1;
+            if (into.Count / keep >= MaxElements)
+                throw Error($"more than {MaxElements} '{words[0]}' statements");
             if (count < min || count > max)
                 throw Error($"'{words[0]}' needs {(min == max ? $"{min}" : $"{min} to {max}")} numbers ({form}), found {count}");
             for (int i = 0; i < keep; i++)
@@ -160,6 +205,8 @@ public static class ObjLoader
             else if (facesHaveNormals != hasNormal || facesHaveUvs != hasUv)
                 throw Error($"this face {Describe(hasUv!.Value, hasNormal!.Value)} but the face on line {formLine} {Describe(facesHaveUvs!.Value, facesHaveNormals.Value)}");
 
+            if (vertexData.Count / 9 + corners.Length - 2 > MaxTriangles)
+                throw Error($"more than {MaxTriangles} triangles");
             // A polygon becomes a fan of triangles around its first corner (right for convex polygons,
             // which is what exporters write).
             for (int i = 1; i + 1 < corners.Length; i++)
@@ -193,7 +240,8 @@ public static class ObjLoader
             return resolved;
         }
 
-        static string Shorten(string word) => word.Length <= 40 ? word : word[..40] + "…";
+        /// <summary>A word of the file as an error quotes it: printable (a NUL or an escape shows as \xNN) and short.</summary>
+        static string Shorten(string word) => MessageText.OneLine(word, 40);
 
         public ObjMesh Finish() => new()
         {

@@ -19,11 +19,28 @@ public class OBJModel
     protected int numUvs = 0;
 
     /// <summary>Reads <paramref name="path"/> and uploads it; needs a current GL context.</summary>
-    /// <exception cref="InvalidDataException">The file is missing or not valid OBJ.</exception>
+    /// <exception cref="FileNotFoundException">The file is missing.</exception>
+    /// <exception cref="InvalidDataException">The file is not valid OBJ.</exception>
     public OBJModel(string path) : this(ObjLoader.Load(path)) { }
+
+    /// <summary>The largest vertex buffer made here: GL takes a 64-bit size, but the counts we draw with are <c>int</c>s.</summary>
+    public const long MaxBufferBytes = int.MaxValue;
+
+    /// <summary>Bytes of the one buffer that holds positions, normals and texture coordinates, counted in 64 bits.</summary>
+    public static long VertexDataBytes(long positionFloats, long normalFloats, long uvFloats) =>
+        (positionFloats + normalFloats + uvFloats) * sizeof(float);
+
+    /// <exception cref="ArgumentException">The mesh needs a buffer larger than <see cref="MaxBufferBytes"/>; nothing is uploaded.</exception>
+    public static void CheckSize(long positionFloats, long normalFloats, long uvFloats)
+    {
+        long bytes = VertexDataBytes(positionFloats, normalFloats, uvFloats);
+        if (bytes > MaxBufferBytes)
+            throw new ArgumentException($"a mesh of {positionFloats / 9} triangles needs {bytes} bytes of vertex data, more than the {MaxBufferBytes} one buffer takes here", nameof(positionFloats));
+    }
 
     public OBJModel(ObjMesh mesh)
     {
+        CheckSize(mesh.Positions.Length, mesh.Normals.Length, mesh.TexCoords.Length);
         hasNormals = mesh.HasNormals;
         hasUvs = mesh.HasTexCoords;
         numVerts = mesh.Positions.Length;
@@ -56,7 +73,7 @@ public class OBJModel
 
         vertexBuffer = GL.GenBuffer();
         GL.BindBuffer(BufferTarget.ArrayBuffer, vertexBuffer);
-        GL.BufferData(BufferTarget.ArrayBuffer, new IntPtr(data.Length * sizeof(float)), data, BufferUsageHint.StaticDraw);
+        GL.BufferData(BufferTarget.ArrayBuffer, new IntPtr(VertexDataBytes(numVerts, numNormals, numUvs)), data, BufferUsageHint.StaticDraw);
         GL.BindBuffer(BufferTarget.ArrayBuffer, 0);
     }
 

@@ -19,11 +19,14 @@ public static class BenchCommand
     public enum Method { Immediate, VertexArrays, Vbo }
 
     public static readonly int[] DefaultTriangles = [10_000, 100_000, 1_000_000];
+    public const int MinTriangles = 2, MaxTriangles = 20_000_000;
+    public const double MinSeconds = 0.001, MaxSeconds = 600;
 
     public static Command Create()
     {
-        var triangles = new Option<int[]>("--triangles") { Description = "Mesh sizes in triangles (repeatable).", DefaultValueFactory = _ => DefaultTriangles };
-        var seconds = new Option<double>("--seconds") { Description = "Minimum time to draw each mesh with each method.", DefaultValueFactory = _ => 1.0 };
+        var triangles = OptionValues.Ints("--triangles", "Mesh sizes in triangles (repeatable)", MinTriangles, MaxTriangles);
+        triangles.DefaultValueFactory = _ => DefaultTriangles;
+        var seconds = OptionValues.Seconds("--seconds", "Minimum time to draw each mesh with each method", MinSeconds, MaxSeconds, 1.0);
         var size = new Option<string>("--size") { Description = "Offscreen image size WxH.", DefaultValueFactory = _ => Program.DefaultSize };
         var command = new Command("bench", "Frames per second of immediate mode, vertex arrays and VBOs on generated meshes (offscreen), as a table.")
             { triangles, seconds, size };
@@ -31,13 +34,9 @@ public static class BenchCommand
         return command;
     }
 
-    /// <exception cref="UserError">A mesh size or the time is out of range.</exception>
     static int Run(int[] triangles, double seconds, (int Width, int Height) size)
     {
         if (triangles.Length == 0) triangles = DefaultTriangles;
-        foreach (var t in triangles)
-            if (t < 2 || t > 20_000_000) throw new UserError($"--triangles {t} is outside 2..20000000");
-        if (!(seconds > 0 && seconds <= 600)) throw new UserError($"--seconds {seconds} is outside (0, 600]");
 
         using var context = new OffscreenContext(size.Width, size.Height);
         Console.WriteLine($"Renderer: {GL.GetString(StringName.Renderer)}; {size.Width}x{size.Height}; at least {seconds.ToString(CultureInfo.InvariantCulture)} s per cell");

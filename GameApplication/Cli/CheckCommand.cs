@@ -14,8 +14,12 @@ public static class CheckCommand
 {
     public const string DefaultOut = "check-report";
 
-    /// <summary>What a student's exercise runs in when nobody says otherwise (measured: see docs/exercises.md).</summary>
-    public const Isolation DefaultIsolation = Isolation.PerExercise;
+    /// <summary>
+    /// One process per student (a fresh one after any exercise that crashed, hung or threw): `check --all` on the 31
+    /// starters took 93 s this way against 258 s with a process per exercise (the process start, about 5 s on a
+    /// loaded machine, is paid once instead of 31 times). See docs/exercises.md.
+    /// </summary>
+    public const Isolation DefaultIsolation = Isolation.PerStudent;
 
     public static Command Build()
     {

@@ -1,4 +1,3 @@
-using System.Text;
 using GameFramework;
 
 namespace GameApplication;
@@ -35,19 +34,6 @@ public static class ExitCodes
     /// <summary>"error: …" on one line, whatever the message holds (text from files may carry NULs or newlines).</summary>
     public static string Line(Exception e) => "error: " + OneLine(e.Message);
 
-    /// <summary>
-    /// Control characters (NUL, escape sequences, newlines) replaced so that a message is one printable line: a
-    /// newline or tab becomes a space, any other control character its \xNN escape.
-    /// </summary>
-    public static string OneLine(string text)
-    {
-        var line = new StringBuilder(text.Length);
-        foreach (char c in text.Trim())
-        {
-            if (c is '\n' or '\r' or '\t') { if (line.Length > 0 && line[^1] != ' ') line.Append(' '); }
-            else if (char.IsControl(c)) line.Append($"\\x{(int)c:x2}");
-            else line.Append(c);
-        }
-        return line.ToString();
-    }
+    /// <summary>One printable line (see <see cref="MessageText.OneLine"/>).</summary>
+    public static string OneLine(string text) => MessageText.OneLine(text);
 }

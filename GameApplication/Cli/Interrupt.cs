@@ -47,6 +47,13 @@ public static class Interrupt
         }
         AtomicFile.DeleteUnfinished();
         Console.Error.WriteLine(exitCode == ExitCodes.Interrupted ? "interrupted" : "terminated");
-        Environment.Exit(exitCode);
+        Console.Out.Flush();
+        Console.Error.Flush();
+        // The clean-up is done; exit now, without the runtime's exit handlers: OpenTK's would close the X display
+        // under the window loop's feet and hang there (seen with `window --frames`).
+        ExitImmediately(exitCode);
     }
+
+    [DllImport("libc", EntryPoint = "_exit")]
+    static extern void ExitImmediately(int status);
 }

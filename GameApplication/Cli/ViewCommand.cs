@@ -16,7 +16,7 @@ public static class ViewCommand
     {
         var file = new Argument<string>("file") { Description = "The Wavefront OBJ file to show." };
         var output = new Option<string?>("--out") { Description = "Render offscreen to this PNG instead of opening the window." };
-        var frame = new Option<int>("--frame") { Description = "Frame to render with --out (updates of 1/60 s; the camera orbits at 30°/s).", DefaultValueFactory = _ => 0 };
+        var frame = OptionValues.Int("--frame", "Frame to render with --out (updates of 1/60 s; the camera orbits at 30°/s)", 0, OptionValues.MaxFrame, 0);
         var size = new Option<string>("--size") { Description = "Image size WxH with --out.", DefaultValueFactory = _ => Program.DefaultSize };
         var command = new Command("view", "Show any OBJ file, lit and framed, orbiting (arrow keys turn and tilt).") { file, output, frame, size };
         command.SetAction(r => Run(r.GetValue(file)!, r.GetValue(output), r.GetValue(frame), r.GetValue(size)!));
@@ -24,17 +24,20 @@ public static class ViewCommand
     }
 
     /// <summary>The viewer as a catalogue-style entry (not in the catalogue: it needs a file).</summary>
-    public static SceneInfo Scene(string path) =>
-        new("view", "1.10.3", "Loading Meshes", $"OBJ viewer: {Path.GetFileName(path)}", () => new ObjViewer(path), [0],
+    /// <param name="mesh">The file already read, framed (<see cref="Framed"/>); null: the scene reads it.</param>
+    public static SceneInfo Scene(string path, ObjMesh? mesh = null) =>
+        new("view", "1.10.3", "Loading Meshes", $"OBJ viewer: {Path.GetFileName(path)}", () => new ObjViewer(path, mesh), [0],
             "Any OBJ file through the MeshManager, framed by its bounding box.", Keys: "Left/Right turn, Up/Down tilt");
 
-    /// <exception cref="UserError">The file is missing or not valid OBJ, or a bad --frame/--size.</exception>
+    /// <exception cref="UserError">A bad --out or --size.</exception>
+    /// <exception cref="InvalidDataException">The file is not valid OBJ (file and line named).</exception>
     static int Run(string path, string? output, int frame, string size)
     {
+        if (output != null) OptionValues.CheckOutput("--out", output, isFolder: false);
+        var (width, height) = Program.ParseSize(size);
         string fullPath = Path.GetFullPath(path);
-        // Read it once first, so a broken file is reported before any window or context opens.
-        ObjLoader.Load(fullPath);
-        var scene = Scene(fullPath);
+        // Read once, here, so a broken file is reported before any window or context opens; the scene uses this copy.
+        var scene = Scene(fullPath, Framed(ObjLoader.Load(path)));
         if (output == null)
         {
             using var window = MainGameWindow.Open(scene);
@@ -42,10 +45,37 @@ public static class ViewCommand
             window.Run(60.0);
             return 0;
         }
-        if (frame < 0) throw new UserError($"--frame {frame} is negative");
-        var (width, height) = Program.ParseSize(size);
         Png.Write(output, OffscreenHost.RenderFrame(scene.Create, frame, width, height));
         Console.WriteLine(output);
         return 0;
+    }
+
+    /// <summary>
+    /// The mesh moved and scaled, in double precision, into the sphere of radius 1 around the origin, so the viewer's
+    /// camera and projection are built from numbers near 1 whatever the file's coordinates: a mesh 1e-30 across and
+    /// one 1e38 across look the same. The shape is unchanged (a uniform scale keeps the normals).
+    /// </summary>
+    /// <exception cref="InvalidDataException">A coordinate is not finite.</exception>
+    public static ObjMesh Framed(ObjMesh mesh)
+    {
+        var p = mesh.Positions;
+        if (p.Length == 0) return mesh;
+        double[] min = [double.MaxValue, double.MaxValue, double.MaxValue], max = [double.MinValue, double.MinValue, double.MinValue];
+        for (int i = 0; i < p.Length; i++)
+        {
+            if (!float.IsFinite(p[i])) throw new InvalidDataException($"the mesh has a coordinate that is not finite ({p[i]})");
+            min[i % 3] = Math.Min(min[i % 3], p[i]);
+            max[i % 3] = Math.Max(max[i % 3], p[i]);
+        }
+        double[] centre = [(min[0] + max[0]) / 2, (min[1] + max[1]) / 2, (min[2] + max[2]) / 2];
+        double radius = Math.Sqrt(Enumerable.Range(0, 3).Sum(k => (max[k] - min[k]) * (max[k] - min[k]))) / 2;
+        double scale = radius > 0 ? 1 / radius : 1;
+        var positions = new float[p.Length];
+        for (int i = 0; i < p.Length; i++) positions[i] = (float)((p[i] - centre[i % 3]) * scale);
+        return new ObjMesh
+        {
+            Positions = positions, Normals = mesh.Normals, TexCoords = mesh.TexCoords,
+            VertexCount = mesh.VertexCount, NormalCount = mesh.NormalCount, TexCoordCount = mesh.TexCoordCount, FaceCount = mesh.FaceCount,
+        };
     }
 }

@@ -11,6 +11,7 @@ namespace GameApplication.Grading;
 /// student's implementations of some exercises at the exercises' golden frames, in a process of its own. Whatever
 /// the student's code does — recurse without end, hang, allocate without bound, call <c>Environment.Exit</c>,
 /// crash — it does it here, and <see cref="StudentProcesses"/> in the checker turns it into that exercise's FAIL.
+/// After an exercise that threw, the worker stops and the checker starts a fresh one for the rest.
 /// </summary>
 /// <remarks>
 /// Protocol: one JSON <see cref="WorkerMessage"/> per line on standard output (the student's own console output is
@@ -83,6 +84,9 @@ public static class CheckWorker
             catch (Exception e)
             {
                 Send(protocol, new WorkerMessage(WorkerMessage.Result, id, student.Name, Failure: ExerciseChecker.Explain(e, assembly)));
+                // What a failed scene leaves behind (a half-initialised manager, a thread it started) must not reach
+                // the next exercise: the checker starts a fresh process for the rest.
+                return ExitCodes.Success;
             }
         }
         return ExitCodes.Success;

@@ -8,11 +8,12 @@ namespace GameApplication.Chapters.C10_Optimization;
 /// <summary>
 /// Any OBJ file, through the <see cref="MeshManager"/> (1.10.4.3): lit like the test scene, centred,
 /// drawn from both sides, with the camera orbiting at a distance that fits the mesh's bounding box. Left and right arrows
-/// turn it, up and down raise and lower the camera.
+/// turn it, up and down raise and lower the camera. <c>mesh</c>, when given, is the file already read (the view
+/// command reads it first to report a broken file before any window opens, and reads it only once).
 /// </summary>
-public class ObjViewer(string path) : Game
+public class ObjViewer(string path, ObjMesh? mesh = null) : Game
 {
-    int mesh = -1;
+    int handle = -1;
     Vector3 centre;
     float radius = 1.0f;
     float orbit = 0.0f, elevation = 25.0f;
@@ -20,8 +21,8 @@ public class ObjViewer(string path) : Game
     public override void Initialize()
     {
         MeshManager.Instance.Initialize();
-        mesh = MeshManager.Instance.LoadModel(path);
-        var model = MeshManager.Instance.GetModel(mesh);
+        handle = MeshManager.Instance.LoadModel(path, mesh);
+        var model = MeshManager.Instance.GetModel(handle);
 
         // Any file: no back-face culling (its winding may be either way round), both sides lit, and
         // without normals no lighting at all (it would shade every face alike).
@@ -68,12 +69,12 @@ public class ObjViewer(string path) : Game
         GL.LoadMatrix(Matrix4.Transpose(lookAt).Matrix);
 
         GL.Color3(0.2f, 0.8f, 0.2f); // shows only when unlit
-        MeshManager.Instance.GetModel(mesh).Render(true, false);
+        MeshManager.Instance.GetModel(handle).Render(true, false);
     }
 
     public override void Shutdown()
     {
-        MeshManager.Instance.UnloadModel(mesh);
+        MeshManager.Instance.UnloadModel(handle);
         MeshManager.Instance.Shutdown();
     }
 }
