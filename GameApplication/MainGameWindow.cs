@@ -37,6 +37,8 @@ public sealed class MainGameWindow : GameWindow
         ("PageDown/PageUp", "next/previous scene"),
         ("Ctrl+PageDown/PageUp", "next/previous chapter"),
         ("F5", "restart the scene"),
+        ("F6", "exercise: student / reference"),
+        ("F7", "exercise: side by side, diff, single"),
         ("F12", "save a screenshot"),
         ("Alt+Enter", "fullscreen"),
         ("Escape", "close the browser, or quit"),
@@ -44,7 +46,7 @@ public sealed class MainGameWindow : GameWindow
 
     /// <summary>The keys the window takes for itself, never passed to a scene.</summary>
     public static readonly IReadOnlySet<Key> HostOnlyKeys = new HashSet<Key>
-        { Key.F1, Key.F2, Key.Tab, Key.F3, Key.Pause, Key.Period, Key.F4, Key.F5, Key.F12, Key.PageUp, Key.PageDown };
+        { Key.F1, Key.F2, Key.Tab, Key.F3, Key.Pause, Key.Period, Key.F4, Key.F5, Key.F6, Key.F7, Key.F12, Key.PageUp, Key.PageDown };
 
     public static string HostKeys => string.Join(", ", HostKeyTable.Select(k => $"{k.Keys} {k.Does}"));
 
@@ -65,9 +67,11 @@ public sealed class MainGameWindow : GameWindow
     readonly SceneBrowser browser = new(SceneCatalog.All);
     bool showingHelp, browsing;
     double fps;
+    Comparison? comparison; // an exercise: the student's scene and the reference, in step
+    static readonly GraphicsMode Mode = new(new ColorFormat(8, 8, 8, 8), 24, 8);
 
     MainGameWindow(int sceneIndex)
-        : base(DefaultWidth, DefaultHeight, new GraphicsMode(new ColorFormat(8, 8, 8, 8), 24, 8), "Game Name")
+        : base(DefaultWidth, DefaultHeight, Mode, "Game Name")
     {
         this.sceneIndex = sceneIndex;
         VSync = VSyncMode.On; // on by default, but take no chances
@@ -79,7 +83,7 @@ public sealed class MainGameWindow : GameWindow
             RenderScene();
             SwapBuffers();
         };
-        Unload += (_, _) => { StopScene(); overlay.Dispose(); };
+        Unload += (_, _) => { StopScene(); overlay.Dispose(); comparison?.ReferenceContext?.Dispose(); };
         KeyDown += (_, e) => { keysHeld.Add(e.Key); hostTapped.Add(e.Key); sceneTapped.Add(e.Key); };
         KeyUp += (_, e) => keysHeld.Remove(e.Key);
         KeyPress += (_, e) => typed.Enqueue(e.KeyChar);
@@ -99,7 +103,16 @@ public sealed class MainGameWindow : GameWindow
     string SceneTitle => $"{Scene.Section} {Scene.SectionTitle} — {Scene.Title}" +
         (CataloguePosition != null ? $" ({CataloguePosition})" : "") + "   [F1: help, F2: scenes]";
 
-    public HostStatus Status => new(loop?.Frame ?? 0, fps, loop?.Paused ?? false, loop?.SlowMotion ?? false);
+    public HostStatus Status => new(loop?.Frame ?? 0, fps, loop?.Paused ?? false, loop?.SlowMotion ?? false, comparison?.Describe());
+
+    /// <summary>Opens the window on an exercise with the student's scene and the reference in step (F6 flips, F7 side by side / diff).</summary>
+    public static MainGameWindow OpenComparison(SceneInfo exercise, Grading.ExerciseImplementation student)
+    {
+        if (student.Create == null) throw new UserError(student.Problem ?? $"no scene for {exercise.Id}");
+        var window = Open(exercise);
+        window.comparison = new Comparison(exercise, student);
+        return window;
+    }
 
     /// <summary>Opens the window; fails with an <see cref="EnvironmentError"/> when there is no X display.</summary>
     public static MainGameWindow Open(SceneInfo scene)
@@ -141,14 +154,22 @@ public sealed class MainGameWindow : GameWindow
         base.OnResize(e); // You must call this!
         Rectangle drawingArea = ClientRectangle;
         loop?.Driver.Resize(drawingArea.Width, drawingArea.Height);
+        if (comparison?.Reference is { } reference)
+        {
+            Activate(reference: true);
+            reference.Resize(drawingArea.Width, drawingArea.Height);
+            Activate(reference: false);
+        }
     }
 
     void StartScene()
     {
         bool paused = loop?.Paused ?? false, slow = loop?.SlowMotion ?? false; // kept across scene switches
-        var driver = new SceneDriver(Scene.Create());
+        Activate(reference: false);
+        var driver = new SceneDriver(comparison?.Student.Create!() ?? Scene.Create());
         driver.Start(ClientSize.Width, ClientSize.Height);
         loop = new FixedStepLoop(driver) { Paused = paused, SlowMotion = slow };
+        if (comparison != null) StartReference();
         reportedError = false;
         Title = SceneTitle;
         Console.WriteLine($"{Scene.Section} {Scene.Title}: {Scene.Teaches}" + (Scene.Keys.Length > 0 ? $" Keys: {Scene.Keys}" : ""));
@@ -157,8 +178,44 @@ public sealed class MainGameWindow : GameWindow
 
     void StopScene()
     {
+        if (comparison?.Reference is { } reference)
+        {
+            Activate(reference: true);
+            reference.Stop();
+            comparison.Reference = null;
+            Activate(reference: false);
+        }
         loop?.Driver.Stop();
         loop = null;
+    }
+
+    /// <summary>The reference in a second GL context on this window, updated after every step of the student's.</summary>
+    void StartReference()
+    {
+        var c = comparison!;
+        c.ReferenceContext ??= new GraphicsContext(Mode, WindowInfo);
+        Activate(reference: true);
+        var reference = new SceneDriver(c.Exercise.Create());
+        reference.Start(ClientSize.Width, ClientSize.Height);
+        c.Reference = reference;
+        Activate(reference: false);
+        loop!.Stepped += input =>
+        {
+            Activate(reference: true);
+            reference.Update(FixedStepLoop.Timestep, input);
+            Activate(reference: false);
+        };
+        Console.WriteLine($"  student: {c.Student.Name}; F6 flips to the reference, F7 shows both side by side or their diff");
+    }
+
+    /// <summary>Makes the student's (the window's own) or the reference's context current, with its texture and mesh managers.</summary>
+    void Activate(bool reference)
+    {
+        if (comparison == null) return;
+        if (reference) comparison.ReferenceContext!.MakeCurrent(WindowInfo);
+        else MakeCurrent();
+        TextureManager.Use(reference ? comparison.ReferenceTextures : comparison.StudentTextures);
+        MeshManager.Use(reference ? comparison.ReferenceMeshes : comparison.StudentMeshes);
     }
 
     void SwitchTo(int index)
@@ -217,6 +274,10 @@ public sealed class MainGameWindow : GameWindow
         }
         if (alt && input.KeyPressed(Key.Enter)) ToggleFullscreen();
         else if (input.KeyPressed(Key.Escape)) Exit();
+        else if (comparison != null && input.KeyPressed(Key.F6)) comparison.Flip();
+        else if (comparison != null && input.KeyPressed(Key.F7)) comparison.NextLayout();
+        else if (comparison != null && (input.KeyPressed(Key.PageDown) || input.KeyPressed(Key.PageUp) || input.KeyPressed(Key.F2) || input.KeyPressed(Key.Tab)))
+            Console.WriteLine("comparing an exercise: other scenes are not available in this window (F5 restarts both)");
         else if (input.KeyPressed(Key.PageDown)) SwitchTo(ctrl ? ChapterStart(+1) : sceneIndex + 1);
         else if (input.KeyPressed(Key.PageUp)) SwitchTo(ctrl ? ChapterStart(-1) : sceneIndex - 1);
         else if (input.KeyPressed(Key.F5)) SwitchTo(sceneIndex);
@@ -280,14 +341,25 @@ public sealed class MainGameWindow : GameWindow
 
     void RenderSceneFrame()
     {
-        loop!.Driver.Render();
-        try { GLCheck.ThrowIfError($"{Scene.Id} frame"); }
-        catch (GLErrorException e) when (!reportedError)
+        int w = ClientSize.Width, h = ClientSize.Height;
+        var view = comparison?.View ?? CompareView.Student;
+        if (view != CompareView.Reference) RenderChecked(loop!.Driver, Scene.Id);
+        if (view != CompareView.Student)
         {
-            Console.Error.WriteLine(e.Message);
-            reportedError = true;
+            var student = view == CompareView.Reference ? null : FrameCapture.Read(w, h);
+            Activate(reference: true);
+            RenderChecked(comparison!.Reference!, $"{Scene.Id} (reference)");
+            var reference = view == CompareView.Reference ? null : FrameCapture.Read(w, h);
+            Activate(reference: false);
+            if (view == CompareView.Side)
+                overlay.DrawImages([(student!, 0, h / 4, 0.5f), (reference!, w / 2, h / 4, 0.5f)], w, h);
+            else if (view == CompareView.Diff)
+            {
+                var diff = ImageDiff.Compare(reference!, student!);
+                comparison.DifferingFraction = diff.Fraction;
+                overlay.DrawImages([(diff.DiffImage ?? student!, 0, 0, 1f)], w, h);
+            }
         }
-        catch (GLErrorException) { }
         // The screenshot is the scene's frame, taken before the overlay is drawn over it.
         if (SaveScreenshotNextFrame != null)
         {
@@ -297,6 +369,21 @@ public sealed class MainGameWindow : GameWindow
         }
     }
 
+    void RenderChecked(SceneDriver driver, string what)
+    {
+        driver.Render();
+        try { GLCheck.ThrowIfError($"{what} frame"); }
+        catch (GLErrorException) when (throwGLErrors) { throw; }
+        catch (GLErrorException e) when (!reportedError)
+        {
+            Console.Error.WriteLine(e.Message);
+            reportedError = true;
+        }
+        catch (GLErrorException) { }
+    }
+
+    bool throwGLErrors; // RunFrames: every GL error is a failure, not a console line
+
     void DrawOverlay()
     {
         int w = ClientSize.Width, h = ClientSize.Height;
@@ -304,7 +391,7 @@ public sealed class MainGameWindow : GameWindow
             overlay.Draw(browser.Lines(overlay.Rows(h), overlay.Columns(w), Cli.GalleryCommand.ChapterTitles), w, h);
         else if (showingHelp)
             overlay.Draw(HelpScreen.Lines(Scene, CataloguePosition, Status, HostKeyTable, overlay.Columns(w)), w, h);
-        else if (loop!.Paused || loop.SlowMotion)
+        else if (loop!.Paused || loop.SlowMotion || comparison != null)
             overlay.Draw([new OverlayLine(HelpScreen.StatusLine(Status), Color.FromArgb(160, 255, 160))], w, h, atBottom: true);
     }
 
@@ -315,9 +402,12 @@ public sealed class MainGameWindow : GameWindow
     /// status line over it; the last frame is returned as the scene drew it, equal to the offscreen frame of
     /// that number.
     /// </summary>
-    public RgbaImage RunFrames(int frames, InputScript? script)
+    public RgbaImage RunFrames(int frames, InputScript? script, CompareView view = CompareView.Student)
     {
         sceneScript = script ?? Scene.Script ?? InputScript.None;
+        throwGLErrors = true;
+        if (comparison != null) comparison.View = view;
+        else if (view != CompareView.Student) throw new UserError("--view needs an exercise with --assembly or --student");
         Visible = true;
         ProcessEvents();
         StartScene();

@@ -69,8 +69,13 @@ public static class Program
         var windowId = new Argument<string?>("id") { Description = "Scene to open (default: the first).", Arity = ArgumentArity.ZeroOrOne };
         var windowFrames = new Option<int?>("--frames") { Description = "Run this many fixed 1/60 s frames, save the last with --screenshot, and exit." };
         var screenshot = new Option<string?>("--screenshot") { Description = "PNG file for the last frame (with --frames)." };
-        var window = new Command("window", "Open the window on a scene.") { windowId, windowFrames, screenshot };
-        window.SetAction(r => Window(r.GetValue(windowId), r.GetValue(windowFrames), r.GetValue(screenshot)));
+        var windowAssembly = new Option<string?>("--assembly") { Description = "An exercise: the student's .dll with its [Exercise(\"<id>\")] class, shown against the reference (F6 flips, F7 side by side / diff)." };
+        var windowStudent = new Option<bool>("--student") { Description = "An exercise: the in-tree starter of GameApplication/Exercises against the reference." };
+        var view = new Option<string>("--view") { Description = "With --frames on an exercise: student, reference, side or diff.", DefaultValueFactory = _ => "student" };
+        var window = new Command("window", "Open the window on a scene, or on an exercise with the student's scene against the reference.")
+            { windowId, windowFrames, screenshot, windowAssembly, windowStudent, view };
+        window.SetAction(r => Window(r.GetValue(windowId), r.GetValue(windowFrames), r.GetValue(screenshot),
+            r.GetValue(windowAssembly), r.GetValue(windowStudent), Overlay.Comparison.ParseView(r.GetValue(view)!)));
         root.Subcommands.Add(window);
 
         var info = new Command("info", "Print GL vendor, renderer and version of the offscreen context.");
@@ -120,22 +125,32 @@ public static class Program
         return 0;
     }
 
-    static int Window(string? id, int? frames, string? screenshot)
+    static int Window(string? id, int? frames, string? screenshot, string? assemblyPath, bool student, Overlay.CompareView view)
     {
         var scene = id == null ? SceneCatalog.All[0] : SceneCatalog.Find(id);
-        if (frames == null) return RunWindow(scene);
-        if (frames < 1) throw new UserError($"--frames {frames} must be at least 1");
-        if (screenshot == null) throw new UserError("--frames needs --screenshot FILE");
-        using var window = MainGameWindow.Open(scene);
-        var image = window.RunFrames(frames.Value, null);
-        Png.Write(screenshot, image);
+        bool compare = assemblyPath != null || student;
+        if (compare && !scene.IsExercise) throw new UserError($"'{scene.Id}' is a demo, not an exercise: --assembly and --student compare an exercise with its reference");
+        if (frames != null && frames < 1) throw new UserError($"--frames {frames} must be at least 1");
+        if (frames != null && screenshot == null) throw new UserError("--frames needs --screenshot FILE");
+        MainGameWindow Open()
+        {
+            if (!compare) return MainGameWindow.Open(scene);
+            var discovery = new Grading.ExerciseDiscovery(assemblyPath != null ? Grading.ExerciseDiscovery.LoadAssembly(assemblyPath) : Cli.CheckCommand.StarterAssembly);
+            return MainGameWindow.OpenComparison(scene, discovery.Find(scene.Id));
+        }
+        if (frames == null) return RunWindow(Open());
+        using var window = Open();
+        var image = window.RunFrames(frames.Value, null, view);
+        Png.Write(screenshot!, image);
         Console.WriteLine(screenshot);
         return 0;
     }
 
-    static int RunWindow(SceneInfo scene)
+    static int RunWindow(SceneInfo scene) => RunWindow(MainGameWindow.Open(scene));
+
+    static int RunWindow(MainGameWindow opened)
     {
-        using var window = MainGameWindow.Open(scene);
+        using var window = opened;
         Console.WriteLine($"Keys: {MainGameWindow.HostKeys}");
         window.Run(60.0);
         return 0;

@@ -13,7 +13,18 @@ namespace GameFramework;
 public sealed class MeshManager
 {
     /// <summary>The shared manager the scenes use (the book's singleton).</summary>
-    public static MeshManager Instance { get; } = new();
+    public static MeshManager Instance { get; private set; } = new();
+
+    /// <summary>
+    /// Makes <paramref name="manager"/> the one <see cref="Instance"/> returns and gives back the previous one: for a
+    /// host that runs two scenes at once, each in its own GL context (a student's exercise beside the reference).
+    /// </summary>
+    public static MeshManager Use(MeshManager manager)
+    {
+        var previous = Instance;
+        Instance = manager;
+        return previous;
+    }
 
     sealed class MeshInstance
     {

@@ -21,7 +21,18 @@ namespace GameFramework;
 public sealed class TextureManager
 {
     /// <summary>The shared manager the scenes use (the book's singleton).</summary>
-    public static TextureManager Instance { get; } = new();
+    public static TextureManager Instance { get; private set; } = new();
+
+    /// <summary>
+    /// Makes <paramref name="manager"/> the one <see cref="Instance"/> returns and gives back the previous one: for a
+    /// host that runs two scenes at once, each in its own GL context (a student's exercise beside the reference).
+    /// </summary>
+    public static TextureManager Use(TextureManager manager)
+    {
+        var previous = Instance;
+        Instance = manager;
+        return previous;
+    }
 
     /// <summary>Images larger than this on a side get a warning: they cost a lot of memory and old cards refuse them.</summary>
     public const int LargeSize = 2048;

@@ -1,5 +1,6 @@
 using System.Drawing;
 using GameFramework;
+using GameFramework.Imaging;
 using OpenTK.Graphics.OpenGL;
 
 namespace GameApplication.Overlay;
@@ -55,38 +56,7 @@ public sealed class OverlayText : IDisposable
     public void Draw(IReadOnlyList<OverlayLine> lines, int width, int height, bool atBottom = false)
     {
         if (lines.Count == 0) return;
-        GL.PushAttrib(AttribMask.AllAttribBits);
-        GL.PushClientAttrib(ClientAttribMask.ClientAllAttribBits);
-        // Texture unit 0 carries the font; the others are switched off (1.11 scenes leave combiners on them).
-        int units = GL.GetInteger(GetPName.MaxTextureUnits);
-        for (int unit = units - 1; unit >= 0; unit--)
-        {
-            GL.ActiveTexture(TextureUnit.Texture0 + unit);
-            DisableTexturing();
-        }
-        if (font < 0) LoadFont();
-
-        GL.MatrixMode(MatrixMode.Texture);
-        GL.PushMatrix();
-        GL.LoadIdentity();
-        GL.MatrixMode(MatrixMode.Projection);
-        GL.PushMatrix();
-        GL.LoadIdentity();
-        GL.Ortho(0, width, height, 0, -1, 1); // one unit per pixel, y down, as in the 1.8.12 UI
-        GL.MatrixMode(MatrixMode.Modelview);
-        GL.PushMatrix();
-        GL.LoadIdentity();
-
-        GL.Viewport(0, 0, width, height);
-        foreach (var cap in new[] { EnableCap.Lighting, EnableCap.DepthTest, EnableCap.CullFace, EnableCap.Fog,
-                     EnableCap.StencilTest, EnableCap.ScissorTest, EnableCap.PolygonStipple, EnableCap.ColorLogicOp,
-                     EnableCap.PolygonOffsetFill, EnableCap.ColorMaterial })
-            GL.Disable(cap);
-        for (int plane = 0; plane < 6; plane++) GL.Disable(EnableCap.ClipPlane0 + plane);
-        GL.PolygonMode(MaterialFace.FrontAndBack, OpenTK.Graphics.OpenGL.PolygonMode.Fill);
-        GL.ColorMask(true, true, true, true);
-        GL.ShadeModel(ShadingModel.Flat);
-
+        BeginPass(width, height);
         int columns = lines.Max(l => l.Text.Length);
         int panelWidth = columns * CharWidth * Scale + 2 * Margin;
         int panelHeight = lines.Count * LineHeight * Scale + 2 * Margin - Scale;
@@ -96,7 +66,6 @@ public sealed class OverlayText : IDisposable
         GL.Enable(EnableCap.Blend);
         GL.BlendEquation(BlendEquationMode.FuncAdd);
         GL.BlendFunc(BlendingFactorSrc.SrcAlpha, BlendingFactorDest.OneMinusSrcAlpha);
-        GL.Disable(EnableCap.AlphaTest);
         GL.Color4(0f, 0f, 0f, 0.7f);
         GL.Begin(PrimitiveType.Quads);
         GL.Vertex2(left, top);
@@ -133,7 +102,69 @@ public sealed class OverlayText : IDisposable
             }
         }
         GL.End();
+        EndPass();
+    }
 
+    /// <summary>
+    /// Clears the drawable to dark grey and draws each image with its top-left corner at (X, Y) pixels from the
+    /// drawable's top-left, scaled by Scale (nearest pixels): the student's and the reference's frames side by
+    /// side, or their diff.
+    /// </summary>
+    public void DrawImages(IReadOnlyList<(RgbaImage Image, int X, int Y, float Scale)> images, int width, int height)
+    {
+        BeginPass(width, height);
+        GL.ClearColor(0.15f, 0.15f, 0.15f, 1f);
+        GL.Clear(ClearBufferMask.ColorBufferBit);
+        GL.PixelStore(PixelStoreParameter.UnpackAlignment, 1);
+        GL.PixelStore(PixelStoreParameter.UnpackRowLength, 0);
+        foreach (var (image, x, y, scale) in images)
+        {
+            // Rows are stored top first: start at the top edge and zoom downwards.
+            GL.WindowPos2(x, height - y);
+            GL.PixelZoom(scale, -scale);
+            GL.DrawPixels(image.Width, image.Height, PixelFormat.Rgba, PixelType.UnsignedByte, image.Pixels);
+        }
+        EndPass();
+    }
+
+    /// <summary>Pushes all state and sets what the overlay needs: pixel-exact ortho, no lighting, depth, fog or textures.</summary>
+    void BeginPass(int width, int height)
+    {
+        GL.PushAttrib(AttribMask.AllAttribBits);
+        GL.PushClientAttrib(ClientAttribMask.ClientAllAttribBits);
+        // Texture unit 0 carries the font; the others are switched off (1.11 scenes leave combiners on them).
+        int units = GL.GetInteger(GetPName.MaxTextureUnits);
+        for (int unit = units - 1; unit >= 0; unit--)
+        {
+            GL.ActiveTexture(TextureUnit.Texture0 + unit);
+            DisableTexturing();
+        }
+        if (font < 0) LoadFont();
+
+        GL.MatrixMode(MatrixMode.Texture);
+        GL.PushMatrix();
+        GL.LoadIdentity();
+        GL.MatrixMode(MatrixMode.Projection);
+        GL.PushMatrix();
+        GL.LoadIdentity();
+        GL.Ortho(0, width, height, 0, -1, 1); // one unit per pixel, y down, as in the 1.8.12 UI
+        GL.MatrixMode(MatrixMode.Modelview);
+        GL.PushMatrix();
+        GL.LoadIdentity();
+
+        GL.Viewport(0, 0, width, height);
+        foreach (var cap in new[] { EnableCap.Lighting, EnableCap.DepthTest, EnableCap.CullFace, EnableCap.Fog,
+                     EnableCap.StencilTest, EnableCap.ScissorTest, EnableCap.PolygonStipple, EnableCap.ColorLogicOp,
+                     EnableCap.PolygonOffsetFill, EnableCap.ColorMaterial, EnableCap.Blend, EnableCap.AlphaTest })
+            GL.Disable(cap);
+        for (int plane = 0; plane < 6; plane++) GL.Disable(EnableCap.ClipPlane0 + plane);
+        GL.PolygonMode(MaterialFace.FrontAndBack, OpenTK.Graphics.OpenGL.PolygonMode.Fill);
+        GL.ColorMask(true, true, true, true);
+        GL.ShadeModel(ShadingModel.Flat);
+    }
+
+    void EndPass()
+    {
         GL.MatrixMode(MatrixMode.Modelview);
         GL.PopMatrix();
         GL.MatrixMode(MatrixMode.Projection);

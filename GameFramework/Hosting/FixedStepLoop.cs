@@ -30,8 +30,15 @@ public sealed class FixedStepLoop(SceneDriver driver)
     public bool Paused { get; set; }
     public bool SlowMotion { get; set; }
 
+    /// <summary>After every step, with its input: a host keeping a second scene in step (the reference beside a student's).</summary>
+    public event Action<InputFrame>? Stepped;
+
     /// <summary>One update of exactly <see cref="Timestep"/> with the given input.</summary>
-    public void Step(InputFrame input) => Driver.Update(Timestep, input);
+    public void Step(InputFrame input)
+    {
+        Driver.Update(Timestep, input);
+        Stepped?.Invoke(input);
+    }
 
     /// <summary>Asks for exactly one step at the next <see cref="Advance"/>, also while paused.</summary>
     public void RequestStep() => requestedSteps++;
