@@ -1,0 +1,190 @@
+using GameApplication.Chapters.C05_Transformations;
+using GameApplication.Exercises;
+using GameApplication.Grading;
+using GameFramework;
+using GameFramework.Hosting;
+using GameFramework.Imaging;
+using OpenTK.Graphics.OpenGL;
+using OpenTK.Input;
+
+namespace Tests.Tools;
+
+/// <summary>
+/// The rubric exercises: for each, a right answer written differently from the reference (other places, other call
+/// order) passes every item, and a subtly wrong one fails the item named for its mistake. Frames are rendered as the
+/// checker renders them: 800x600, the exercise's golden frames and script.
+/// </summary>
+public class RubricTests
+{
+    static IReadOnlyList<RubricItem> Judge(string exerciseId, Func<Game> create)
+    {
+        var exercise = GameApplication.SceneCatalog.Find(exerciseId);
+        var frames = OffscreenHost.Render(create, exercise.GoldenFrames, 800, 600, exercise.Script);
+        var items = Rubric.For(exerciseId)!(frames);
+        foreach (var (frame, image) in frames)
+        {
+            string shot = Path.Combine(TestContext.CurrentContext.WorkDirectory, $"rubric-{TestContext.CurrentContext.Test.Name}-{frame}.png".Replace('"', '\''));
+            Png.Write(shot, image);
+            TestContext.AddTestAttachment(shot, $"the student's frame {frame}");
+        }
+        TestContext.Out.WriteLine(string.Join("\n", items.Select(i => $"{(i.Passed ? "pass" : "FAIL")} {i.Name}: {i.Detail}")));
+        return items;
+    }
+
+    static void AssertPasses(IReadOnlyList<RubricItem> items) =>
+        Assert.That(items.Where(i => !i.Passed).Select(i => $"{i.Name}: {i.Detail}"), Is.Empty);
+
+    static void AssertFailsOnly(IReadOnlyList<RubricItem> items, string item) =>
+        Assert.That(items.Where(i => !i.Passed).Select(i => i.Name), Is.EqualTo(new[] { item }), string.Join("; ", items.Select(i => $"{i.Name}: {i.Detail}")));
+
+    [Test]
+    public void TheRubricExercisesAreTheDocumentedOnes()
+    {
+        Assert.That(Rubric.Exercises, Is.EquivalentTo(GameApplication.Cli.CheckCommand.Exercises.Select(e => e.Id).Where(id => Rubric.For(id) != null)));
+        string doc = File.ReadAllText(Path.Combine(Support.Repository.Root(), "docs", "exercises.md"));
+        foreach (var exercise in GameApplication.Cli.CheckCommand.Exercises)
+            Assert.That(doc, Does.Contain($"| `{exercise.Id}` |").And.Match($@"\| `{exercise.Id}` \|[^\n]*\| {(Rubric.For(exercise.Id) != null ? "rubric" : "exact")} \|"),
+                $"docs/exercises.md says how {exercise.Id} is judged");
+    }
+
+    [TestCase("matrix-stack")]
+    [TestCase("parent-child")]
+    [TestCase("ortho-aspect")]
+    public void TheReferencePassesItsRubricAndTheEmptyStarterFails(string id)
+    {
+        AssertPasses(Judge(id, GameApplication.SceneCatalog.Find(id).Create));
+        var starter = new ExerciseDiscovery(GameApplication.Cli.CheckCommand.StarterAssembly).Find(id);
+        Assert.That(Judge(id, starter.Create!).Any(i => !i.Passed), Is.True, "the untouched starter");
+    }
+
+    // ---- matrix-stack
+
+    /// <summary>Three cubes elsewhere, in another order, with other turns: green first, then blue, then red.</summary>
+    public class CubesElsewhere(float blueScale = 0.05f, bool blueOnGreen = false) : MatrixStackExercise
+    {
+        public override void Render()
+        {
+            base.Render();
+            Cube(-0.3f, 0.25f, -0.1f, 10, 0.045f, 0, 1, 0);
+            if (blueOnGreen) Cube(-0.28f, 0.27f, -0.05f, 60, blueScale, 0, 0, 1); // the mistake: one place for two cubes
+            else Cube(0.3f, 0.2f, 0.25f, 60, blueScale, 0, 0, 1);
+            Cube(0.1f, -0.25f, 0.3f, 5, 0.05f, 1, 0, 0);
+        }
+
+        static void Cube(float x, float y, float z, float turn, float scale, float r, float g, float b)
+        {
+            GL.PushMatrix();
+            GL.Translate(x, y, z);
+            GL.Rotate(turn, 0.0f, 1.0f, 0.0f);
+            GL.Scale(scale, scale, scale);
+            GL.Color3(r, g, b);
+            DrawCube();
+            GL.PopMatrix();
+        }
+    }
+
+    [Test]
+    public void MatrixStackCubesElsewherePass() => AssertPasses(Judge("matrix-stack", () => new CubesElsewhere()));
+
+    [Test]
+    public void MatrixStackACubeTooLargeFailsSmall() => AssertFailsOnly(Judge("matrix-stack", () => new CubesElsewhere(blueScale: 0.09f)), "small");
+
+    [Test]
+    public void MatrixStackTwoCubesInOnePlaceFailDifferentPlaces() =>
+        AssertFailsOnly(Judge("matrix-stack", () => new CubesElsewhere(blueOnGreen: true)), "different places");
+
+    // ---- parent-child
+
+    /// <summary>Earth elsewhere on its orbit, drawn before Mars; its moon on another side; optionally the moon in the sun's frame.</summary>
+    public class SolarElsewhere(bool moonInSunFrame = false) : GridScaffold
+    {
+        protected override void RenderScene()
+        {
+            GL.PushMatrix(); // sun
+            GL.Translate(0.0f, 2.0f, 0.0f);
+            Body(1.0f, 1.0f, 1.0f, 0.0f);
+
+            GL.PushMatrix(); // earth first, on another angle and radius
+            GL.Rotate(160.0f, 0.0f, 1.0f, 0.0f);
+            GL.Translate(4.5f, 0.0f, 0.0f);
+            Body(0.5f, 0.1f, 0.2f, 0.9f);
+            if (!moonInSunFrame) Moon();
+            GL.PopMatrix();
+            if (moonInSunFrame) Moon(); // the mistake: the moon's Translate is taken from the sun
+
+            GL.PushMatrix(); // mars
+            GL.Rotate(30.0f, 0.0f, 1.0f, 0.0f);
+            GL.Translate(6.0f, 0.0f, 0.0f);
+            Body(0.5f, 0.8f, 0.2f, 0.1f);
+            GL.PushMatrix(); GL.Rotate(90.0f, 0.0f, 1.0f, 0.0f); GL.Translate(1.0f, 0.0f, 0.0f); Body(0.15f, 0.7f, 0.7f, 0.7f); GL.PopMatrix();
+            GL.PushMatrix(); GL.Rotate(250.0f, 0.0f, 1.0f, 0.0f); GL.Translate(1.5f, 0.0f, 0.0f); Body(0.12f, 1.0f, 1.0f, 1.0f); GL.PopMatrix();
+            GL.PopMatrix();
+            GL.PopMatrix();
+        }
+
+        static void Moon()
+        {
+            GL.PushMatrix();
+            GL.Rotate(40.0f, 0.0f, 1.0f, 0.0f);
+            GL.Translate(1.1f, 0.0f, 0.0f);
+            Body(0.15f, 0.85f, 0.85f, 0.85f);
+            GL.PopMatrix();
+        }
+
+        static void Body(float size, float r, float g, float b)
+        {
+            GL.PushMatrix();
+            GL.Scale(size, size, size);
+            GL.Color3(r, g, b);
+            Primitives.DrawSphere(1);
+            GL.PopMatrix();
+        }
+    }
+
+    [Test]
+    public void ParentChildEarthElsewherePasses() => AssertPasses(Judge("parent-child", () => new SolarElsewhere()));
+
+    [Test]
+    public void ParentChildMoonOutsideEarthsFrameFailsTheMoon() =>
+        AssertFailsOnly(Judge("parent-child", () => new SolarElsewhere(moonInSunFrame: true)), "the moon");
+
+    // ---- ortho-aspect
+
+    /// <summary>A green cube, bigger and turned otherwise, corrected through top and bottom instead of left and right.</summary>
+    public class OtherCube(bool wrongWay = false) : MatrixScene
+    {
+        bool useAspect = true;
+        Grid grid = null!;
+
+        public override void Initialize() { grid = new Grid(); GL.Enable(EnableCap.DepthTest); }
+
+        public override void Update(float dTime)
+        {
+            if (Input.KeyPressed(Key.A)) useAspect = !useAspect;
+        }
+
+        public override void Render()
+        {
+            float aspect = Width / (float)Height;
+            GL.MatrixMode(MatrixMode.Projection);
+            GL.LoadIdentity();
+            if (!useAspect) GL.Ortho(-10, 10, -10, 10, -100, 100);
+            else if (wrongWay) GL.Ortho(-10 / aspect, 10 / aspect, -10, 10, -100, 100); // the mistake: height / width
+            else GL.Ortho(-10, 10, -10 / aspect, 10 / aspect, -100, 100);
+            GL.MatrixMode(MatrixMode.Modelview);
+            GL.LoadIdentity();
+            LookAt(0.5f, 0.5f, 0.5f, 0.0f, 0.0f, 0.0f, 0.0f, 1.0f, 0.0f);
+            grid.Render();
+            GL.Rotate(20.0f, 0.0f, 1.0f, 0.0f);
+            GL.Scale(1.5f, 1.5f, 1.5f);
+            GL.Color3(0.1f, 0.9f, 0.2f);
+            DrawCube();
+        }
+    }
+
+    [Test]
+    public void OrthoAspectCorrectedThroughTopAndBottomPasses() => AssertPasses(Judge("ortho-aspect", () => new OtherCube()));
+
+    [Test]
+    public void OrthoAspectHeightOverWidthFailsAspect() => AssertFailsOnly(Judge("ortho-aspect", () => new OtherCube(wrongWay: true)), "aspect");
+}
