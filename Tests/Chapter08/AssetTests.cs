@@ -40,6 +40,12 @@ public sealed class AssetTests
     [TestCase("ui_atlas.png", 512, 512, 6)]
     [TestCase("snow.png", 128, 128, 6)]
     [TestCase("checker.png", 64, 64, 2)]
+    [TestCase("heightmap.png", 64, 64, 2)]
+    [TestCase("terrain_mask.png", 64, 64, 6)]
+    [TestCase("bricks_normal.png", 256, 256, 2)]
+    [TestCase("ao_floor.png", 128, 128, 2)]
+    [TestCase("fire.png", 64, 64, 6)]
+    [TestCase("tree.png", 128, 128, 6)]
     public void SizesAndPngColourTypes(string name, int width, int height, int colourType)
     {
         // PNG header: width and height big-endian at 16 and 20, colour type at 25 (2 = RGB, 6 = RGBA).
