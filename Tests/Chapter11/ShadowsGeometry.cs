@@ -33,7 +33,7 @@ static class ShadowsGeometry
     }
 
     /// <summary>Möller–Trumbore: the ray parameter of the hit, or null.</summary>
-    static float? RayTriangle(Vector3 o, Vector3 d, Vector3 a, Vector3 b, Vector3 c)
+    public static float? RayTriangle(Vector3 o, Vector3 d, Vector3 a, Vector3 b, Vector3 c)
     {
         Vector3 e1 = b - a, e2 = c - a, p = Vector3.Cross(d, e2);
         float det = Vector3.Dot(e1, p);
@@ -48,7 +48,7 @@ static class ShadowsGeometry
     }
 
     /// <summary>Slab test: the entry parameter of the ray into the box, or null.</summary>
-    static float? RayBox(Vector3 o, Vector3 d, Vector3 min, Vector3 max)
+    public static float? RayBox(Vector3 o, Vector3 d, Vector3 min, Vector3 max)
     {
         float near = float.NegativeInfinity, far = float.PositiveInfinity;
         float[] oo = [o.X, o.Y, o.Z], dd = [d.X, d.Y, d.Z], lo = [min.X, min.Y, min.Z], hi = [max.X, max.Y, max.Z];

@@ -33,6 +33,13 @@ public static class ShadowScenes
         new("shadow-mapping-low-res", "1.11.10", "Shadow Mapping", "A 64×64 shadow map", () => new ShadowMapping(mapSize: 64), [0],
             "The aliasing the book warns about: with a 64×64 map each texel covers a large patch of floor and the shadow's edge is a staircase.",
             Keys: ShadowMapKeys),
+        new("planar-reflection", "1.11.11", "Reflections", "Stencilled planar mirror", () => new PlanarReflection(), [0, 60],
+            "The world drawn mirrored by Scale(1,-1,1) with the front face flipped, the light mirrored and a clip plane at the mirror, only where the mirror's stencil is 1; then the glass at 30% and the world itself.",
+            Keys: "S stencil on/off, C clip plane on/off",
+            MustDiffer: [new(60, "planar-reflection-unclipped", 60, "without the stencil and the clip plane the upside-down world shows outside the mirror and the cube under it comes through")]),
+        new("planar-reflection-unclipped", "1.11.11", "Reflections", "The mirror without stencil or clip plane", () => new PlanarReflection(useStencil: false, useClipPlane: false), [60],
+            "The same mirror without the stencil test and the clip plane: the upside-down head hangs below the slab, and the yellow cube under the mirror is reflected up through it.",
+            Keys: "S stencil on/off, C clip plane on/off"),
     ];
 
     const string ShadowMapKeys = "O polygon offset on/off, R map size 512/128/64";
