@@ -40,7 +40,20 @@ public static class ShadowScenes
         new("planar-reflection-unclipped", "1.11.11", "Reflections", "The mirror without stencil or clip plane", () => new PlanarReflection(useStencil: false, useClipPlane: false), [60],
             "The same mirror without the stencil test and the clip plane: the upside-down head hangs below the slab, and the yellow cube under the mirror is reflected up through it.",
             Keys: "S stencil on/off, C clip plane on/off"),
+        new("motion-blur", "1.11.14", "Motion Blur", "The accumulation buffer, 6 frames", () => new MotionBlur(), [0, 20],
+            "The scene at the times of the last 6 frames, averaged with GL.Accum(Load/Accum, 1/6) and GL.Accum(Return, 1): the fast ball is a smear along its path, the still head stays sharp.",
+            Keys: MotionBlurKeys,
+            MustDiffer: [new(20, "motion-blur-none", 20, "six frames averaged smear the ball; one frame is sharp")]),
+        new("motion-blur-none", "1.11.14", "Motion Blur", "No blur", () => new MotionBlur(frames: 1), [20],
+            "The same frame drawn once: the ball is a sharp disc.",
+            Keys: MotionBlurKeys),
+        new("motion-blur-trail", "1.11.14", "Motion Blur", "The previous frame at 80%", () => new MotionBlur(mode: MotionBlurMode.PreviousFrame), [20],
+            "The cheap alternative: the last frame copied to a texture and drawn at 80% over the next, so older positions fade by 0.8 a frame into a long comet tail.",
+            Keys: MotionBlurKeys,
+            MustDiffer: [new(20, "motion-blur", 20, "the 80% feedback trail is longer and fades, the accumulated blur is even")]),
     ];
+
+    const string MotionBlurKeys = "3-8 frames blended, 1 no blur, T previous frame at 80% on/off";
 
     const string ShadowMapKeys = "O polygon offset on/off, R map size 512/128/64";
 }
