@@ -35,7 +35,9 @@ public sealed class MainGameWindow : GameWindow
     bool reportedError;
 
     MainGameWindow(int sceneIndex)
-        : base(DefaultWidth, DefaultHeight, new GraphicsMode(new ColorFormat(8, 8, 8, 8), 24, 8), "Game Name")
+        // The offscreen context's buffers: 24-bit depth, 8-bit stencil (1.11's shadows and mirror), no
+        // multisampling, a 16-bit accumulation buffer (1.11's motion blur), so both hosts show the same frame.
+        : base(DefaultWidth, DefaultHeight, new GraphicsMode(new ColorFormat(8, 8, 8, 8), 24, 8, 0, new ColorFormat(16, 16, 16, 16)), "Game Name")
     {
         this.sceneIndex = sceneIndex;
         VSync = VSyncMode.On; // on by default, but take no chances
