@@ -92,17 +92,16 @@ public static class Program
         foreach (var frame in frames)
             if (frame < 0) throw new UserError($"--frame {frame} is negative");
         using var progress = new Progress("render", scenes.Sum(s => (frames.Length > 0 ? frames : s.GoldenFrames).Distinct().Count()));
+        // Rendering stays on this thread (one context at a time); the PNGs are encoded beside it (docs/benchmarks.md).
+        var pngs = new Cli.PngPipeline(progress.Step, maxPending: 2 * Environment.ProcessorCount);
         foreach (var scene in scenes)
         {
             var wanted = frames.Length > 0 ? frames : scene.GoldenFrames;
             progress.Working(scene.Id);
             foreach (var (frame, image) in OffscreenHost.Render(scene.Create, wanted, size.Width, size.Height, scene.Script))
-            {
-                var path = Path.Combine(outDir, scene.Id, $"frame-{frame}.png");
-                Png.Write(path, image);
-                progress.Step(path);
-            }
+                pngs.Add(Path.Combine(outDir, scene.Id, $"frame-{frame}.png"), image);
         }
+        pngs.Drain();
         return 0;
     }
 

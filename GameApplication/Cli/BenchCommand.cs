@@ -108,7 +108,10 @@ public static class BenchCommand
                         Console.WriteLine($"| {mesh.TriangleCount.ToString("N0", CultureInfo.InvariantCulture)} | {FrameName(frame)} | " +
                             $"{string.Join(" | ", cells.Select(Format))} | {Ratio(row.ArraysOverImmediate)} | {Ratio(row.VboOverImmediate)} |");
                     }
-                    Console.Error.WriteLine($"bench: {mesh.TriangleCount} triangles: {warmup}");
+                    // How much the warm-up mattered: a cell's first (cold) rate against its final median.
+                    var cold = results.Select(r => r.FirstRate / r.Median).ToArray();
+                    Console.Error.WriteLine($"bench: {mesh.TriangleCount} triangles: {warmup}; first warm-up round at " +
+                        $"{cold.Min().ToString("P0", CultureInfo.InvariantCulture)}..{cold.Max().ToString("P0", CultureInfo.InvariantCulture)} of the final medians");
                 }
                 finally
                 {

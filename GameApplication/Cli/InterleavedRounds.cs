@@ -13,7 +13,8 @@ public sealed class InterleavedRounds
     /// <summary>One way to measure: <c>Step</c> does one unit of work (a frame); the rate is units per second.</summary>
     public sealed record Cell(string Name, Action Step);
 
-    public sealed record Result(string Name, double[] Rates)
+    /// <param name="FirstRate">The cell's rate in the first warm-up round: how a single cold measurement would have seen it.</param>
+    public sealed record Result(string Name, double[] Rates, double FirstRate = double.NaN)
     {
         public double Median => InterleavedRounds.Median(Rates);
         /// <summary>Half the range of the rounds' rates, relative to the median.</summary>
@@ -40,7 +41,8 @@ public sealed class InterleavedRounds
     /// <summary>Measures <paramref name="cells"/> in the given order in every round.</summary>
     public IReadOnlyList<Result> Measure(IReadOnlyList<Cell> cells)
     {
-        var previous = cells.Select(c => Sample(c)).ToArray();
+        var first = cells.Select(c => Sample(c)).ToArray();
+        var previous = first;
         WarmupRounds = 1;
         WarmupStable = false;
         while (WarmupRounds < MaxWarmupRounds)
@@ -55,7 +57,7 @@ public sealed class InterleavedRounds
         for (int round = 0; round < Rounds; round++)
             for (int c = 0; c < cells.Count; c++)
                 samples[c][round] = Sample(cells[c]);
-        return cells.Select((c, i) => new Result(c.Name, samples[i])).ToList();
+        return cells.Select((c, i) => new Result(c.Name, samples[i], first[i])).ToList();
     }
 
     double Sample(Cell cell)
