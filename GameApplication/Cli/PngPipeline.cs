@@ -12,7 +12,7 @@ public sealed class PngPipeline(Action<string> written, int maxPending)
 {
     readonly Queue<(string Path, Task Write)> pending = new();
 
-    /// <exception cref="GameFramework.UserError">A file given earlier could not be written.</exception>
+    /// <exception cref="IOException">A file given earlier could not be written (as from <see cref="Png.Write"/>).</exception>
     public void Add(string path, RgbaImage image)
     {
         pending.Enqueue((path, Task.Run(() => Png.Write(path, image))));
@@ -28,7 +28,7 @@ public sealed class PngPipeline(Action<string> written, int maxPending)
     void FinishOldest()
     {
         var (path, write) = pending.Dequeue();
-        write.GetAwaiter().GetResult(); // rethrows Png.Write's own UserError, as the serial loop did
+        write.GetAwaiter().GetResult(); // rethrows Png.Write's own exception, as the serial loop did
         written(path);
     }
 }

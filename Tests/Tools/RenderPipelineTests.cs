@@ -54,6 +54,6 @@ public class RenderPipelineTests
         File.WriteAllText(file, "not a folder");
         var pipeline = new PngPipeline(_ => { }, maxPending: 4);
         Assert.That(() => { pipeline.Add(Path.Combine(file, "x.png"), new RgbaImage(2, 2)); pipeline.Drain(); },
-            Throws.TypeOf<GameFramework.UserError>().With.Message.Contains("pipeline-a-file"));
+            Throws.InstanceOf<IOException>().With.Message.Contains("pipeline-a-file"));
     }
 }
