@@ -107,16 +107,19 @@ public static class Program
         foreach (var frame in frames)
             if (frame < 0) throw new UserError($"--frame {frame} is negative");
         using var progress = new Progress("render", scenes.Sum(s => (frames.Length > 0 ? frames : s.GoldenFrames).Distinct().Count()));
-        // Rendering stays on this thread (one context at a time); the PNGs are encoded beside it (docs/benchmarks.md).
-        var pngs = new Cli.PngPipeline(progress.Step, maxPending: 2 * Environment.ProcessorCount);
+        // One scene after the other on this thread, llvmpipe's own threads rasterising: neither rendering scenes on
+        // several threads nor encoding the PNGs beside the rendering was faster on the 2-core machine (docs/benchmarks.md).
         foreach (var scene in scenes)
         {
             var wanted = frames.Length > 0 ? frames : scene.GoldenFrames;
             progress.Working(scene.Id);
             foreach (var (frame, image) in OffscreenHost.Render(scene.Create, wanted, size.Width, size.Height, scene.Script))
-                pngs.Add(Path.Combine(outDir, scene.Id, $"frame-{frame}.png"), image);
+            {
+                var path = Path.Combine(outDir, scene.Id, $"frame-{frame}.png");
+                Png.Write(path, image);
+                progress.Step(path);
+            }
         }
-        pngs.Drain();
         return 0;
     }
 
