@@ -115,6 +115,8 @@ public static class Program
         var scenes = all ? SceneCatalog.All.ToList() : ids.Select(SceneCatalog.Find).ToList();
         OptionValues.CheckOutput("--out", outDir, isFolder: true);
         using var progress = new Progress("render", scenes.Sum(s => (frames.Length > 0 ? frames : s.GoldenFrames).Distinct().Count()));
+        // One scene after the other on this thread, llvmpipe's own threads rasterising: neither rendering scenes on
+        // several threads nor encoding the PNGs beside the rendering was faster on the 2-core machine (docs/benchmarks.md).
         foreach (var scene in scenes)
         {
             var wanted = frames.Length > 0 ? frames : scene.GoldenFrames;
