@@ -19,6 +19,9 @@ public sealed class Grid
 
     public Grid(bool solid) { RenderSolid = solid; }
 
+    /// <summary>How much nearer the axes are drawn, as a fraction of the depth range: 64 steps of a 24-bit buffer.</summary>
+    const double AxesDepthOffset = 64.0 / (1 << 24);
+
     public void Render(int subdiv = 0)
     {
         if (RenderSolid)
@@ -29,12 +32,6 @@ public sealed class Grid
         }
 
         // No normal is set: in a lit scene the lines take the current one (the floor's +Y), as the book's do.
-        // The X and Z axes lie on the lines x = 0 and z = 0 at the same depth, so under the default GL_LESS a
-        // depth-tested scene would reject them (LEQUAL is not enough: the two depths are interpolated from
-        // different end points). The lines are the floor's markings: they leave the depth buffer alone, and
-        // whatever is drawn after them, axes included, covers them (see errata).
-        GL.PushAttrib(AttribMask.DepthBufferBit);
-        GL.DepthMask(false);
         GL.Color3(0.5f, 0.5f, 0.5f);
         GL.Begin(PrimitiveType.Lines);
         for (int x = 0; x < 40; ++x)
@@ -50,8 +47,13 @@ public sealed class Grid
             GL.Vertex3(10.0f, 0.0f, zPos);
         }
         GL.End();
-        GL.PopAttrib();
 
+        // The X and Z axes lie on the lines x = 0 and z = 0 at the same depth, so under the default GL_LESS a
+        // depth-tested scene would reject them, and LEQUAL is not enough: the two depths are interpolated from
+        // different end points and differ in the last bits. A depth range a hair nearer (a few millionths of
+        // the depth buffer, far less than any surface's distance from the axes) lets them win (see errata).
+        GL.PushAttrib(AttribMask.ViewportBit);
+        GL.DepthRange(0.0, 1.0 - AxesDepthOffset);
         GL.Begin(PrimitiveType.Lines);
         GL.Color3(1.0f, 0.0f, 0.0f);
         GL.Vertex3(0.0f, 0.0f, 0.0f);
@@ -63,5 +65,6 @@ public sealed class Grid
         GL.Vertex3(0.0f, 0.0f, 0.0f);
         GL.Vertex3(0.0f, 0.0f, 1.0f);
         GL.End();
+        GL.PopAttrib();
     }
 }
