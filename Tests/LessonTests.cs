@@ -22,14 +22,11 @@ public class LessonTests
     public const double LeastMinFraction = ImageDiff.DefaultMaxFraction;
 
     /// <summary>
-    /// Byte-identical pairs not yet explained or fixed in their chapters (1.8, 1.10, 1.11): listed so the test
+    /// Byte-identical pairs not yet explained or fixed in their chapters (1.11): listed so the test
     /// holds for everything else, and it fails when one of them is fixed, so the entry is struck off.
     /// </summary>
     static readonly HashSet<(string, string)> PendingFixes =
     [
-        ("textured-planes-6-blended", "textured-planes-8-sorted"),
-        ("sorting-unsorted", "sorting-sorted"),
-        ("camera", "halfspace-culling"),
         ("shadow-volumes", "shadow-volumes-zpass"),
     ];
 

@@ -32,7 +32,7 @@ public static class Scenes
             "On your own: draw the nearer house first; its transparent texels still write depth and cut the far house off.", exercise: true),
         Planes("textured-planes-8-sorted", () => new TexturedPlanesSorted(), "Textured planes: sorted far to near",
             "The fix for S7 that does not depend on how the code is ordered: S7's list, nearest house first, sorted by distance to the camera every frame and drawn furthest first, gives S6's picture again.",
-            mustDiffer: [new(0, "textured-planes-7-wrong-order", 0, "sorting S7's list far to near stops the near house cutting the far one")],
+            mustDiffer: [new(0, "textured-planes-7-wrong-order", 0, "sorting S7's list far to near stops the near house cutting the far one", MinFraction: 0.003)],
             sameAs: new("textured-planes-6-blended", "sorting S7's nearest-first list draws the houses in S6's order: the sort, not the order of the code, decides")),
         new("mipmap-checkerboard", "1.8.10", "Mip Mapping", "Without and with mipmaps", () => new Mipmapping(), [0],
             "A checkerboard floor receding to the horizon: left without mipmaps (moiré and noise far away), right LinearMipmapLinear with GL.GenerateMipmap (fades smoothly to grey)."),
