@@ -35,8 +35,8 @@ public static class Program
             var parsed = BuildCommands().Parse(args);
             if (parsed.Errors.Count > 0)
             {
-                foreach (var error in parsed.Errors) stderr.WriteLine($"error: {ExitCodes.OneLine(error.Message)}");
-                stderr.WriteLine("Run with --help for usage.");
+                // One line: the first thing wrong with the command line, naming the argument.
+                stderr.WriteLine($"error: {ExitCodes.OneLine(parsed.Errors[0].Message)}");
                 return ExitCodes.Usage;
             }
             // Ctrl+C is Interrupt's (it stops every command at once), not System.CommandLine's (which only cancels a token).

@@ -29,12 +29,6 @@ public sealed class Grid
         }
 
         // No normal is set: in a lit scene the lines take the current one (the floor's +Y), as the book's do.
-        // The X and Z axes lie on the lines x = 0 and z = 0 at the same depth, so under the default GL_LESS a
-        // depth-tested scene would reject them (LEQUAL is not enough: the two depths are interpolated from
-        // different end points). The lines are the floor's markings: they leave the depth buffer alone, and
-        // whatever is drawn after them, axes included, covers them (see errata).
-        GL.PushAttrib(AttribMask.DepthBufferBit);
-        GL.DepthMask(false);
         GL.Color3(0.5f, 0.5f, 0.5f);
         GL.Begin(PrimitiveType.Lines);
         for (int x = 0; x < 40; ++x)
@@ -50,8 +44,14 @@ public sealed class Grid
             GL.Vertex3(10.0f, 0.0f, zPos);
         }
         GL.End();
-        GL.PopAttrib();
 
+        // The X and Z axes lie on the grid lines x = 0 and z = 0, at the same depth: in a depth-tested scene
+        // GL_LESS rejects them, and GL_LEQUAL is not enough (the two lines' depths are interpolated from
+        // different end points and differ by a step here and there). Drawn with the depth range pulled a
+        // hair towards the viewer (1e-6 of it, a few depth-buffer steps), they win over the line they lie on
+        // and over nothing else; the grid lines still hide what lies behind them (see errata).
+        GL.PushAttrib(AttribMask.ViewportBit); // DepthRange is viewport state
+        GL.DepthRange(0.0, 1.0 - 1e-6);
         GL.Begin(PrimitiveType.Lines);
         GL.Color3(1.0f, 0.0f, 0.0f);
         GL.Vertex3(0.0f, 0.0f, 0.0f);
@@ -63,5 +63,6 @@ public sealed class Grid
         GL.Vertex3(0.0f, 0.0f, 0.0f);
         GL.Vertex3(0.0f, 0.0f, 1.0f);
         GL.End();
+        GL.PopAttrib();
     }
 }
