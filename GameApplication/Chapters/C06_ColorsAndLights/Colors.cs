@@ -84,8 +84,8 @@ public sealed class ShadingModels : Game
 /// 1.6.2.1 On Your Own: a big triangle in front of a camera at (0, 0, 30) with a 60° perspective, red at the
 /// right angle (bottom left), green bottom right, blue at the top, behind the grid (z = -5). Smooth by default;
 /// the exercise switches it to flat, which paints the whole triangle blue (its last vertex). The grid is seen
-/// edge-on: with the depth test its lines nearer than the triangle, and the green Y axis, stay in front of it,
-/// as in the book's screenshot.
+/// edge-on: its lines nearer than the triangle, and the green Y axis, stay in front of it, as in the book's
+/// screenshot.
 /// </summary>
 public sealed class ShadingTriangle(ShadingModel shading = ShadingModel.Smooth) : Game
 {
@@ -94,8 +94,7 @@ public sealed class ShadingTriangle(ShadingModel shading = ShadingModel.Smooth) 
     public override void Initialize()
     {
         grid = new Grid();
-        // The listing never enables it, but its picture needs it: without it the triangle, drawn last,
-        // paints over the grid lines and the Y axis in front of it.
+        // The listing never enables it; with it the grid's parts behind the triangle stay hidden.
         GL.Enable(EnableCap.DepthTest);
     }
 
@@ -114,7 +113,8 @@ public sealed class ShadingTriangle(ShadingModel shading = ShadingModel.Smooth) 
     {
         Matrix4 lookAt = Matrix4.LookAt(new Vector3(0, 0, 30), new Vector3(0, 0, 0), new Vector3(0, 1, 0));
         GL.LoadMatrix(lookAt.OpenGL);
-        grid.Render();
+        // The book draws the grid first. Its lines leave the depth buffer alone (the axes lie on them), so a
+        // triangle drawn after them would paint over the lines in front of it: the triangle goes first.
         GL.ShadeModel(shading);
         GL.Begin(PrimitiveType.Triangles);
         GL.Color3(1.0f, 0.0f, 0.0f);
@@ -124,5 +124,6 @@ public sealed class ShadingTriangle(ShadingModel shading = ShadingModel.Smooth) 
         GL.Color3(0.0f, 0.0f, 1.0f);
         GL.Vertex3(-10.0f, 20.0f, -5.0f);
         GL.End();
+        grid.Render();
     }
 }
