@@ -117,14 +117,15 @@ public class SceneChecks
         bool green = false;
         for (int dx = -1; dx <= 1; ++dx) green |= image[ax + dx, ay] is { R: 0, G: 255, B: 0 };
         Assert.That(green, Is.True, $"the green Y axis over the triangle near ({ax},{ay})");
-        // Inside the triangle (x from -9 to 9 at y = 0), the row of the edge-on grid is grey.
+        // Inside the triangle (x from -9 to 9 at y = 0), the row of the edge-on grid is grey (red where the X axis,
+        // from x = 0 to 1, lies on it).
         var (left, row) = Pixel(camera, new V3(-9, 0, -5));
         var (right, _) = Pixel(camera, new V3(9, 0, -5));
         int grey = 0, columns = 0;
         for (int x = left; x <= right; x += 4, ++columns)
         {
             bool any = false;
-            for (int y = row - 1; y <= row + 1; ++y) any |= image[x, y] is { R: 128, G: 128, B: 128 };
+            for (int y = row - 1; y <= row + 1; ++y) any |= image[x, y] is { R: 128, G: 128, B: 128 } or { R: 255, G: 0, B: 0 };
             if (any) ++grey;
         }
         Assert.That(grey, Is.EqualTo(columns), "the nearer grid lines stay in front of the triangle");

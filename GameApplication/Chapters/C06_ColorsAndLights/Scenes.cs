@@ -104,7 +104,7 @@ public static class Scenes
         new("spot-light-visualiser", "1.6.5.3", Spot, "Visualising the light", () => new SpotLightScene(SpotLightStep.Visualiser), [360],
             "Exercise: draw the light as a small unlit yellow sphere at (0,3,3) and a 1.25-unit line along its direction.",
             IsExercise: true,
-            MustDiffer: [new(360, "spot-light-cone", 360, "the light's marker and direction line")]),
+            MustDiffer: [new(360, "spot-light-cone", 360, "the light's marker and direction line", MinFraction: 0.002)]),
         new("spot-light-direction", "1.6.5.3", Spot, "Direction (-2, -1, -3)", () => new SpotLightScene(SpotLightStep.NewDirection), [0, 360],
             "The spot turned to (-2,-1,-3) so it lights geometry other than the floor; the line drifts away from the real beam as the camera turns.",
             MustDiffer: [new(360, "spot-light-cone", 360, "the turned spot lights the cube")]),
