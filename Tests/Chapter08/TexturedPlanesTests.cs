@@ -38,9 +38,9 @@ public sealed class TexturedPlanesTests
         Pixels.AssertColor(image, at.X, at.Y, (texel.R, texel.G, texel.B), tolerance, what);
 
     [Test]
-    public void WhiteQuadCornersAreWhereTheSpecMeasuredThem()
+    public void WhiteQuadCornersAreWhereTheBooksScreenshotHasThem()
     {
-        // The corners measured at 800x600 (1.8.10), halved: TL (273,105), TR (433,90), BR (428,262), BL (295,316).
+        // The corners measured on the book's 800x600 Chapter7_tex2.png (1.8.9, S2), halved: TL (273,105), TR (433,90), BR (428,262), BL (295,316).
         var tl = Projector.ToPixel(TaxiPoint(0, 0), View);
         var tr = Projector.ToPixel(TaxiPoint(1, 0), View);
         var br = Projector.ToPixel(TaxiPoint(1, 1), View);
