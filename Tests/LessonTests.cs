@@ -22,15 +22,11 @@ public class LessonTests
     public const double LeastMinFraction = ImageDiff.DefaultMaxFraction;
 
     /// <summary>
-    /// Byte-identical pairs known to be wrong and being fixed in their chapters (1.8, 1.10): listed so the test
-    /// holds for everything else, and it fails when one of them is fixed, so the entry is struck off.
+    /// Byte-identical pairs known to be wrong and being fixed in their chapters: listed so the test holds for
+    /// everything else, and it fails when one of them is fixed, so the entry is struck off. (None left: the
+    /// 1.8 sorted scenes and the 1.10 halfspace scene now show their lessons.)
     /// </summary>
-    static readonly HashSet<(string, string)> PendingFixes =
-    [
-        ("textured-planes-6-blended", "textured-planes-8-sorted"),
-        ("sorting-unsorted", "sorting-sorted"),
-        ("camera", "halfspace-culling"),
-    ];
+    static readonly HashSet<(string, string)> PendingFixes = [];
 
     static readonly Dictionary<(string Id, int Frame), RgbaImage> Frames = [];
     static readonly Lock FramesLock = new();

@@ -6,6 +6,10 @@ public static class Scenes
 {
     const string PlanesSection = "1.8.9", PlanesTitle = "Putting it all together";
 
+    /// <summary>S7's cut: the part of the far house behind the near one's transparent corner, about 0.4% of the
+    /// 800x600 frame (as small as in the book's Chapter7_tex7.png).</summary>
+    const double CutFraction = 0.003;
+
     static SceneInfo Planes(string id, Func<Game> create, string title, string teaches, bool exercise = false,
         string section = PlanesSection, string sectionTitle = PlanesTitle, LessonDifference[]? mustDiffer = null, Twin? sameAs = null) =>
         new(id, section, sectionTitle, title, create, [0], teaches, IsExercise: exercise, MustDiffer: mustDiffer, SameAs: sameAs);
@@ -29,10 +33,11 @@ public static class Scenes
         Planes("textured-planes-6-blended", () => new TexturedPlanesBlended(), "Textured planes S6: blending",
             "GL.Blend with SrcAlpha, OneMinusSrcAlpha: the houses' surroundings become transparent."),
         Planes("textured-planes-7-wrong-order", () => new TexturedPlanesWrongOrder(), "Textured planes S7: the wrong order",
-            "On your own: draw the nearer house first; its transparent texels still write depth and cut the far house off.", exercise: true),
+            "On your own: draw the nearer house first; its transparent texels still write depth and cut the far house off.", exercise: true,
+            mustDiffer: [new(0, "textured-planes-6-blended", 0, "drawn nearest first, the near house's transparent texels cut the far house away", CutFraction)]),
         Planes("textured-planes-8-sorted", () => new TexturedPlanesSorted(), "Textured planes: sorted far to near",
             "The fix for S7 that does not depend on how the code is ordered: S7's list, nearest house first, sorted by distance to the camera every frame and drawn furthest first, gives S6's picture again.",
-            mustDiffer: [new(0, "textured-planes-7-wrong-order", 0, "sorting S7's list far to near stops the near house cutting the far one")],
+            mustDiffer: [new(0, "textured-planes-7-wrong-order", 0, "sorting S7's list far to near stops the near house cutting the far one", CutFraction)],
             sameAs: new("textured-planes-6-blended", "sorting S7's nearest-first list draws the houses in S6's order: the sort, not the order of the code, decides")),
         new("mipmap-checkerboard", "1.8.10", "Mip Mapping", "Without and with mipmaps", () => new Mipmapping(), [0],
             "A checkerboard floor receding to the horizon: left without mipmaps (moiré and noise far away), right LinearMipmapLinear with GL.GenerateMipmap (fades smoothly to grey)."),
