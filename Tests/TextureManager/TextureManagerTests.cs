@@ -143,7 +143,8 @@ public sealed class TextureManagerTests
         GL.GetInteger(GetPName.MaxTextureSize, out int max);
         var path = WritePng("too_wide.png", max + 1, 1);
         Assert.That(() => manager.LoadTexture(path),
-            Throws.TypeOf<InvalidDataException>().With.Message.Contains("too_wide.png").And.Message.Contains("maximum texture size"));
+            // Refused before any upload, by the PNG reader's size bound or by GL_MAX_TEXTURE_SIZE, whichever is lower.
+            Throws.TypeOf<InvalidDataException>().With.Message.Contains("too_wide.png").And.Message.Contains($"{max + 1}x1"));
         Assert.That(manager.LoadedCount, Is.Zero);
         GLCheck.ThrowIfError("refused upload");
     }
