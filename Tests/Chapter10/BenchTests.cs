@@ -57,6 +57,10 @@ public class BenchTests
             Assert.That(rows, Has.Some.EqualTo("| 2,000 | vertex path (culled) | VBO | 6,000 | " +
                 $"{BenchCommand.CountOnce(BenchMesh.Create(2_000), BenchCommand.Method.Vbo, 32, 32).VertexShaderInvocations:N0} | 2,000 | 0 |"));
         });
+        var reversed = Cli.Run("bench", "--triangles", "200", "--seconds", "0.005", "--rounds", "2", "--size", "32x32", "--reverse");
+        Assert.That(reversed.ExitCode, Is.EqualTo(0), reversed.Stderr);
+        Assert.That(reversed.Stdout, Does.Contain("in reverse order").And.Contain("| 200 | full frame | ").And.Contain("| 200 | vertex path (culled) | "),
+            "reversed, the cells are still printed in table order");
         var image = Png.Read(chart);
         Assert.That((image.Width, image.Height), Is.EqualTo((BenchChart.Width, BenchChart.Height)));
         Assert.That(image.Pixels.Chunk(4).Count(p => p[2] > 150 && p[0] < 80), Is.GreaterThan(100), "the VBO bars (blue) are drawn");
