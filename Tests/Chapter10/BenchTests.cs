@@ -101,6 +101,6 @@ public class BenchTests
     {
         var result = Cli.Run("bench", "--triangles", "1");
         Assert.That(result.ExitCode, Is.EqualTo(2));
-        Assert.That(result.Stderr.Trim(), Is.EqualTo("error: --triangles 1 is outside 2..20000000"));
+        Assert.That(result.Stderr.Split('\n')[0].Trim(), Is.EqualTo("error: --triangles 1 is outside 2..20000000"), "one line names the argument (a hint may follow)");
     }
 }
