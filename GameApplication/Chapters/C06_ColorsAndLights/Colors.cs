@@ -94,7 +94,8 @@ public sealed class ShadingTriangle(ShadingModel shading = ShadingModel.Smooth) 
     public override void Initialize()
     {
         grid = new Grid();
-        // The listing never enables it; with it the grid's parts behind the triangle stay hidden.
+        // The listing never enables it, but its picture needs it: without it the triangle, drawn last,
+        // paints over the grid lines and the Y axis in front of it.
         GL.Enable(EnableCap.DepthTest);
     }
 
@@ -113,8 +114,7 @@ public sealed class ShadingTriangle(ShadingModel shading = ShadingModel.Smooth) 
     {
         Matrix4 lookAt = Matrix4.LookAt(new Vector3(0, 0, 30), new Vector3(0, 0, 0), new Vector3(0, 1, 0));
         GL.LoadMatrix(lookAt.OpenGL);
-        // The book draws the grid first. Its lines leave the depth buffer alone (the axes lie on them), so a
-        // triangle drawn after them would paint over the lines in front of it: the triangle goes first.
+        grid.Render();
         GL.ShadeModel(shading);
         GL.Begin(PrimitiveType.Triangles);
         GL.Color3(1.0f, 0.0f, 0.0f);
@@ -124,6 +124,5 @@ public sealed class ShadingTriangle(ShadingModel shading = ShadingModel.Smooth) 
         GL.Color3(0.0f, 0.0f, 1.0f);
         GL.Vertex3(-10.0f, 20.0f, -5.0f);
         GL.End();
-        grid.Render();
     }
 }
