@@ -19,6 +19,9 @@ public sealed class Grid
 
     public Grid(bool solid) { RenderSolid = solid; }
 
+    /// <summary>How much nearer the axes are drawn, as a fraction of the depth range: 64 steps of a 24-bit buffer.</summary>
+    const double AxesDepthOffset = 64.0 / (1 << 24);
+
     public void Render(int subdiv = 0)
     {
         if (RenderSolid)
@@ -45,13 +48,12 @@ public sealed class Grid
         }
         GL.End();
 
-        // The X and Z axes lie on the grid lines x = 0 and z = 0, at the same depth: in a depth-tested scene
-        // GL_LESS rejects them, and GL_LEQUAL is not enough (the two lines' depths are interpolated from
-        // different end points and differ by a step here and there). Drawn with the depth range pulled a
-        // hair towards the viewer (1e-6 of it, a few depth-buffer steps), they win over the line they lie on
-        // and over nothing else; the grid lines still hide what lies behind them (see errata).
-        GL.PushAttrib(AttribMask.ViewportBit); // DepthRange is viewport state
-        GL.DepthRange(0.0, 1.0 - 1e-6);
+        // The X and Z axes lie on the lines x = 0 and z = 0 at the same depth, so under the default GL_LESS a
+        // depth-tested scene would reject them, and LEQUAL is not enough: the two depths are interpolated from
+        // different end points and differ in the last bits. A depth range a hair nearer (a few millionths of
+        // the depth buffer, far less than any surface's distance from the axes) lets them win (see errata).
+        GL.PushAttrib(AttribMask.ViewportBit);
+        GL.DepthRange(0.0, 1.0 - AxesDepthOffset);
         GL.Begin(PrimitiveType.Lines);
         GL.Color3(1.0f, 0.0f, 0.0f);
         GL.Vertex3(0.0f, 0.0f, 0.0f);
