@@ -32,4 +32,12 @@ public static class Cli
     }
 
     public static Result Run(params string[] args) => Run(null, args);
+
+    /// <summary>The same command line run in this process (Program.Run): for behaviour a child process adds nothing to.</summary>
+    public static Result RunInProcess(params string[] args)
+    {
+        var (stdout, stderr) = (new StringWriter(), new StringWriter());
+        int code = GameApplication.Program.Run(args, stdout, stderr);
+        return new Result(code, stdout.ToString(), stderr.ToString());
+    }
 }

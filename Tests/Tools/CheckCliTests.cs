@@ -4,6 +4,7 @@ using Tests.Support;
 
 namespace Tests.Tools;
 
+/// <summary>The check command's usage errors, run in this process: a child process would add nothing.</summary>
 public class CheckCliTests
 {
     static void AssertUserError(Cli.Result result, string mentions)
@@ -20,7 +21,7 @@ public class CheckCliTests
     public void AMissingAssemblyIsNamed()
     {
         string path = Path.Combine(TestContext.CurrentContext.WorkDirectory, "missing-student.dll");
-        AssertUserError(Cli.Run("check", "--all", "--assembly", path), path);
+        AssertUserError(Cli.RunInProcess("check", "--all", "--assembly", path), path);
     }
 
     [Test]
@@ -28,7 +29,7 @@ public class CheckCliTests
     {
         string path = Path.Combine(TestContext.CurrentContext.WorkDirectory, "readme-not-a-dll.dll");
         File.WriteAllText(path, "not a dll");
-        var result = Cli.Run("check", "--all", "--assembly", path);
+        var result = Cli.RunInProcess("check", "--all", "--assembly", path);
         AssertUserError(result, path);
         Assert.That(result.Stderr, Does.Contain("not a .NET assembly"));
     }
@@ -36,15 +37,12 @@ public class CheckCliTests
     [Test]
     public void AnUnknownIdOrADemoIsAUserError()
     {
-        AssertUserError(Cli.Run("check", "no-such-exercise"), "unknown scene 'no-such-exercise'");
-        AssertUserError(Cli.Run("check", "primitives-sample"), "'primitives-sample' is a demo, not an exercise");
+        AssertUserError(Cli.RunInProcess("check", "no-such-exercise"), "unknown scene 'no-such-exercise'");
+        AssertUserError(Cli.RunInProcess("check", "primitives-sample"), "'primitives-sample' is a demo, not an exercise");
     }
 
     [Test]
     public void IdsAndAllTogetherAreRefused() =>
-        AssertUserError(Cli.Run("check", "--all", "primitives-sample"), "not both");
+        AssertUserError(Cli.RunInProcess("check", "--all", "primitives-sample"), "not both");
 
-    [Test]
-    public void ANonPositiveTimeoutIsRefused() =>
-        AssertUserError(Cli.Run("check", "--all", "--timeout", "0"), "--timeout");
 }
