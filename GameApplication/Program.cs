@@ -71,8 +71,13 @@ public static class Program
         var windowId = new Argument<string?>("id") { Description = "Scene to open (default: the first).", Arity = ArgumentArity.ZeroOrOne };
         var windowFrames = OptionValues.OptionalInt("--frames", "Run this many fixed 1/60 s frames, save the last with --screenshot, and exit", 1, OptionValues.MaxFrame);
         var screenshot = new Option<string?>("--screenshot") { Description = "PNG file for the last frame (with --frames)." };
-        var window = new Command("window", "Open the window on a scene.") { windowId, windowFrames, screenshot };
-        window.SetAction(r => Window(r.GetValue(windowId), r.GetValue(windowFrames), r.GetValue(screenshot)));
+        var windowAssembly = new Option<string?>("--assembly") { Description = "An exercise: the student's .dll with its [Exercise(\"<id>\")] class, shown against the reference (F6 flips, F7 side by side / diff)." };
+        var windowStudent = new Option<bool>("--student") { Description = "An exercise: the in-tree starter of GameApplication/Exercises against the reference." };
+        var view = new Option<string>("--view") { Description = "With --frames on an exercise: student, reference, side or diff.", DefaultValueFactory = _ => "student" };
+        var window = new Command("window", "Open the window on a scene, or on an exercise with the student's scene against the reference.")
+            { windowId, windowFrames, screenshot, windowAssembly, windowStudent, view };
+        window.SetAction(r => Window(r.GetValue(windowId), r.GetValue(windowFrames), r.GetValue(screenshot),
+            r.GetValue(windowAssembly), r.GetValue(windowStudent), Overlay.Comparison.ParseView(r.GetValue(view)!)));
         root.Subcommands.Add(window);
 
         var info = new Command("info", "Print GL vendor, renderer and version of the offscreen context.");
@@ -110,11 +115,13 @@ public static class Program
         var scenes = all ? SceneCatalog.All.ToList() : ids.Select(SceneCatalog.Find).ToList();
         OptionValues.CheckOutput("--out", outDir, isFolder: true);
         using var progress = new Progress("render", scenes.Sum(s => (frames.Length > 0 ? frames : s.GoldenFrames).Distinct().Count()));
+        // One scene after the other on this thread, llvmpipe's own threads rasterising: neither rendering scenes on
+        // several threads nor encoding the PNGs beside the rendering was faster on the 2-core machine (docs/benchmarks.md).
         foreach (var scene in scenes)
         {
             var wanted = frames.Length > 0 ? frames : scene.GoldenFrames;
             progress.Working(scene.Id);
-            foreach (var (frame, image) in OffscreenHost.Render(scene.Create, wanted, size.Width, size.Height, scene.Script))
+            foreach (var (frame, image) in OffscreenHost.Render(scene.Create, wanted, size.Width, size.Height, scene.Script, scene.EveryFrame))
             {
                 var path = Path.Combine(outDir, scene.Id, $"frame-{frame}.png");
                 Png.Write(path, image);
@@ -124,26 +131,33 @@ public static class Program
         return 0;
     }
 
-    static int Window(string? id, int? frames, string? screenshot)
+    static int Window(string? id, int? frames, string? screenshot, string? assemblyPath, bool student, Overlay.CompareView view)
     {
         var scene = id == null ? SceneCatalog.All[0] : SceneCatalog.Find(id);
+        bool compare = assemblyPath != null || student;
+        if (compare && !scene.IsExercise) throw new UserError($"'{scene.Id}' is a demo, not an exercise: --assembly and --student compare an exercise with its reference");
         if (screenshot != null) OptionValues.CheckOutput("--screenshot", screenshot, isFolder: false);
-        if (frames == null)
+        if (frames == null && screenshot != null) throw new UserError("--screenshot needs --frames N (the frame to save)");
+        if (frames != null && screenshot == null) throw new UserError("--frames needs --screenshot FILE");
+        MainGameWindow Open()
         {
-            if (screenshot != null) throw new UserError("--screenshot needs --frames N (the frame to save)");
-            return RunWindow(scene);
+            if (!compare) return MainGameWindow.Open(scene);
+            var discovery = new Grading.ExerciseDiscovery(assemblyPath != null ? Grading.ExerciseDiscovery.LoadAssembly(assemblyPath) : Cli.CheckCommand.StarterAssembly);
+            return MainGameWindow.OpenComparison(scene, discovery.Find(scene.Id));
         }
-        if (screenshot == null) throw new UserError("--frames needs --screenshot FILE");
-        using var window = MainGameWindow.Open(scene);
-        var image = window.RunFrames(frames.Value, null);
-        Png.Write(screenshot, image);
+        if (frames == null) return RunWindow(Open());
+        using var window = Open();
+        var image = window.RunFrames(frames.Value, null, view);
+        Png.Write(screenshot!, image);
         Console.WriteLine(screenshot);
         return 0;
     }
 
-    static int RunWindow(SceneInfo scene)
+    static int RunWindow(SceneInfo scene) => RunWindow(MainGameWindow.Open(scene));
+
+    static int RunWindow(MainGameWindow opened)
     {
-        using var window = MainGameWindow.Open(scene);
+        using var window = opened;
         Console.WriteLine($"Keys: {MainGameWindow.HostKeys}");
         window.Run(60.0);
         return 0;

@@ -4,7 +4,7 @@ using NUnit.Framework;
 namespace Tests.Chapter08;
 
 /// <summary>
-/// The committed textures are exactly what <c>Tools/AssetGen</c> makes, and they keep what the demos rely
+/// The committed textures and meshes are exactly what <c>Tools/AssetGen</c> makes, and they keep what the demos rely
 /// on: the book's sizes, channels, atlas rectangles and transparent surroundings.
 /// </summary>
 [TestFixture]
@@ -22,8 +22,8 @@ public sealed class AssetTests
     [Test]
     public void CommittedAssetsAreByteIdenticalToTheGenerator()
     {
-        foreach (var (name, png) in AssetGen.Assets.All())
-            Assert.That(File.ReadAllBytes(Path.Combine(RepoAssets(), name)), Is.EqualTo(png),
+        foreach (var (name, bytes) in AssetGen.Assets.All())
+            Assert.That(File.ReadAllBytes(Path.Combine(RepoAssets(), name)), Is.EqualTo(bytes),
                 $"Assets/{name} differs from the generator: run `dotnet run --project Tools/AssetGen -- Assets`");
     }
 
@@ -32,7 +32,7 @@ public sealed class AssetTests
     {
         var first = AssetGen.Assets.All();
         var second = AssetGen.Assets.All();
-        for (int i = 0; i < first.Count; i++) Assert.That(second[i].Png, Is.EqualTo(first[i].Png), first[i].Name);
+        for (int i = 0; i < first.Count; i++) Assert.That(second[i].Bytes, Is.EqualTo(first[i].Bytes), first[i].Name);
     }
 
     [TestCase("crazy_taxi.png", 256, 256, 2)]
@@ -40,6 +40,12 @@ public sealed class AssetTests
     [TestCase("ui_atlas.png", 512, 512, 6)]
     [TestCase("snow.png", 128, 128, 6)]
     [TestCase("checker.png", 64, 64, 2)]
+    [TestCase("heightmap.png", 64, 64, 2)]
+    [TestCase("terrain_mask.png", 64, 64, 6)]
+    [TestCase("bricks_normal.png", 256, 256, 2)]
+    [TestCase("ao_floor.png", 128, 128, 2)]
+    [TestCase("fire.png", 64, 64, 6)]
+    [TestCase("tree.png", 128, 128, 6)]
     public void SizesAndPngColourTypes(string name, int width, int height, int colourType)
     {
         // PNG header: width and height big-endian at 16 and 20, colour type at 25 (2 = RGB, 6 = RGBA).
