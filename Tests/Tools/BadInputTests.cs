@@ -230,7 +230,7 @@ public class BadInputTests
         var waited = Stopwatch.StartNew();
         while (waitForChild && Children(process.Id).Length == 0 && waited.Elapsed < TimeSpan.FromSeconds(60) && !process.HasExited) Thread.Sleep(100);
         Thread.Sleep(after);
-        Assert.That(process.HasExited, Is.False, $"`{string.Join(' ', args)}` ended before it could be interrupted: {stderr.Result}");
+        if (process.HasExited) Assert.Fail($"`{string.Join(' ', args)}` ended before it could be interrupted: {stderr.Result}");
         int[] children = Children(process.Id);
         var clock = Stopwatch.StartNew();
         Kill(process.Id, CtrlC.Signal);
