@@ -35,8 +35,8 @@ public static class Program
             var parsed = BuildCommands().Parse(args);
             if (parsed.Errors.Count > 0)
             {
+                // One line per mistake, naming the option and the value; --help is there for the rest.
                 foreach (var error in parsed.Errors) stderr.WriteLine($"error: {ExitCodes.OneLine(error.Message)}");
-                stderr.WriteLine("Run with --help for usage.");
                 return ExitCodes.Usage;
             }
             // Ctrl+C is Interrupt's (it stops every command at once), not System.CommandLine's (which only cancels a token).

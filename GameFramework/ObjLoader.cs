@@ -52,6 +52,7 @@ public static class ObjLoader
     /// <exception cref="InvalidDataException">The file is not valid OBJ; the message names file and line.</exception>
     public static ObjMesh Load(string path)
     {
+        if (Directory.Exists(path)) throw new IOException($"{path}: is a folder, not an OBJ file");
         StreamReader reader;
         try
         {

@@ -51,6 +51,7 @@ public static class CheckCommand
     {
         if (all == ids.Length > 0) throw new UserError("give exercise ids or --all (not both, not neither)");
         if (reference && assemblyPath != null) throw new UserError("--reference checks the reference solutions; it does not take --assembly");
+        if (assemblyPath is { Length: 0 }) throw new UserError("--assembly is empty: give the student's built .dll");
         var exercises = all ? Exercises : ids.Distinct().Select(FindExercise).ToList();
         if (exercises.Count == 0) throw new UserError("the catalogue has no exercises yet");
         if (assemblyPath != null) ExerciseDiscovery.CheckStudentAssembly(assemblyPath);

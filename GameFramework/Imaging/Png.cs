@@ -26,7 +26,7 @@ public static class Png
     }
 
     /// <summary>Images larger than this on a side, or with more pixels than <see cref="MaxPixels"/>, are refused before decoding.</summary>
-    public const int MaxSide = 16384;
+    public const int MaxSide = 65536;
     /// <summary>64 Mi pixels: 256 MiB of RGBA, the most one image may take.</summary>
     public const long MaxPixels = 1L << 26;
 

@@ -26,7 +26,7 @@ public class BadInputTests
 
     static void AssertOneCleanLine(int exitCode, string stderr, int expected, string mentions)
     {
-        var lines = stderr.TrimEnd().Split('\n').Where(l => !l.StartsWith("Run with --help")).ToArray();
+        var lines = stderr.TrimEnd().Split('\n');
         Assert.Multiple(() =>
         {
             Assert.That(exitCode, Is.EqualTo(expected), stderr);
@@ -81,6 +81,15 @@ public class BadInputTests
         var (viewCode, _, viewErr) = Run("view", Path.Combine(AppContext.BaseDirectory, "Assets", "Meshes", "cube.obj"), "--out", TestContext.CurrentContext.WorkDirectory);
         AssertOneCleanLine(viewCode, viewErr, 2, "is a folder, not a file");
         TestContext.Out.WriteLine($"refused in {clock.ElapsedMilliseconds} ms");
+    }
+
+    [Test]
+    public void AnEmptyAssemblyPathOrAFolderForAnObjIsNamed()
+    {
+        var (code, _, stderr) = Run("check", "--all", "--assembly", "");
+        AssertOneCleanLine(code, stderr, 2, "--assembly is empty");
+        var (objCode, _, objErr) = Run("obj-info", TestContext.CurrentContext.WorkDirectory);
+        AssertOneCleanLine(objCode, objErr, 2, "is a folder, not an OBJ file");
     }
 
     [Test]
