@@ -50,7 +50,7 @@ public static class CheckReport
                 .Append($"<td class={verdict}>{verdict}</td>")
                 .Append($"<td>{(r.Failure == null ? ExerciseResult.Percent(r.MatchingFraction) : "–")}</td>")
                 .Append($"<td>{(r.Failure == null ? r.WorstDelta.ToString(CultureInfo.InvariantCulture) : "–")}</td>")
-                .Append($"<td class=reason>{Encode(r.Failure ?? "")}</td></tr>");
+                .Append($"<td class=reason>{Encode(r.Failure ?? r.RubricSummary ?? "")}</td></tr>");
         }
         html.Append("</table>");
 
@@ -63,6 +63,14 @@ public static class CheckReport
                 .Append(s.Keys.Length > 0 ? $"<br><b>Keys:</b> {Encode(s.Keys)}" : "")
                 .Append("</div>")
                 .Append($"<p>Student: <code>{Encode(r.StudentName)}</code>. {(r.Failure != null ? $"<span class=reason>{Encode(r.Failure)}</span>" : Encode(r.Describe()))}</p>");
+            if (r.Rubric != null && r.Failure == null)
+            {
+                // Judged by its rubric: the items decide, the diff below is for the eye only.
+                html.Append("<p>Judged by a rubric from the student's frames alone (the diff with the reference below is not part of the verdict):</p><ul class=rubric>");
+                foreach (var item in r.Rubric)
+                    html.Append($"<li><span class={(item.Passed ? "PASS" : "FAIL")}>{(item.Passed ? "PASS" : "FAIL")}</span> <b>{Encode(item.Name)}</b>: {Encode(item.Rule)} — {Encode(item.Detail)}</li>");
+                html.Append("</ul>");
+            }
             foreach (var f in r.Frames)
             {
                 html.Append($"<h3>frame {f.Frame}{(f.Diff != null ? $": {Encode(f.Diff.Describe())}" : "")}</h3>")
@@ -123,7 +131,7 @@ public static class CheckReport
         foreach (var r in results)
             csv.Append(string.Join(',', Field(r.Exercise.Id), Field(r.Exercise.Section), Field(r.StudentName), r.Passed ? "PASS" : "FAIL",
                 r.Failure == null ? r.MatchingFraction.ToString("0.000000", CultureInfo.InvariantCulture) : "",
-                r.Failure == null ? r.WorstDelta.ToString(CultureInfo.InvariantCulture) : "", Field(r.Failure ?? ""))).Append('\n');
+                r.Failure == null ? r.WorstDelta.ToString(CultureInfo.InvariantCulture) : "", Field(r.Failure ?? r.RubricSummary ?? ""))).Append('\n');
         return csv.ToString();
     }
 

@@ -13,8 +13,16 @@ public sealed record FrameComparison(int Frame, RgbaImage? Student, RgbaImage? R
 
 /// <summary>The verdict on one exercise.</summary>
 /// <param name="Failure">Why the student's scene could not be compared (threw, GL error, timed out, missing); null when it rendered.</param>
-public sealed record ExerciseResult(SceneInfo Exercise, string StudentName, bool Passed, string? Failure, IReadOnlyList<FrameComparison> Frames)
+/// <param name="Rubric">For an exercise judged by a rubric (<see cref="Grading.Rubric"/>): each item and whether the student's
+/// frames have it; the verdict is then the rubric's, and the diff with the reference is only shown.</param>
+public sealed record ExerciseResult(SceneInfo Exercise, string StudentName, bool Passed, string? Failure, IReadOnlyList<FrameComparison> Frames,
+    IReadOnlyList<RubricItem>? Rubric = null)
 {
+    /// <summary>"rubric 3/4, failed: small (bound 71x54 px; …)", or null for an exercise judged exactly.</summary>
+    public string? RubricSummary => Rubric == null || Failure != null ? null :
+        $"rubric {Rubric.Count(i => i.Passed)}/{Rubric.Count}" +
+        (Rubric.All(i => i.Passed) ? " items pass" : ", failed: " + string.Join("; ", Rubric.Where(i => !i.Passed).Select(i => $"{i.Name} ({i.Detail})")));
+
     /// <summary>Fraction of pixels, over all frames, within the channel tolerance; 0 when nothing was compared.</summary>
     public double MatchingFraction
     {
@@ -36,6 +44,7 @@ public sealed record ExerciseResult(SceneInfo Exercise, string StudentName, bool
     public string Describe()
     {
         if (Failure != null) return Failure;
+        if (RubricSummary != null) return RubricSummary;
         var worst = Frames.Where(f => f.Diff != null).MaxBy(f => f.Diff!.WorstDelta)!;
         string where = worst.Diff!.WorstDelta == 0 ? "" : $" at ({worst.Diff.WorstX},{worst.Diff.WorstY}) in frame {worst.Frame}";
         string sizes = Frames.Select(f => f.Diff!.SizeMismatch).FirstOrDefault(s => s != null) is { } mismatch ? $"; {mismatch}" : "";
@@ -65,6 +74,12 @@ public static class ExerciseChecker
 
         var compared = Frames(frames, reference.Images, student.Images)
             .Select(f => f with { Diff = ImageDiff.Compare(f.Reference!, f.Student!, channelTolerance) }).ToList();
+        // An open-ended exercise is judged by its rubric on the student's frames alone; the diff is shown beside it.
+        if (Rubric.For(exercise.Id) is { } rubric)
+        {
+            var items = rubric(student.Images);
+            return new(exercise, studentName, items.All(i => i.Passed), null, compared, items);
+        }
         bool passed = compared.All(f => ImageDiff.Passes(f.Diff!, maxFraction));
         return new(exercise, studentName, passed, null, compared);
     }

@@ -22,7 +22,7 @@ public sealed class OverlayText : IDisposable
 {
     /// <summary>The font texture's characters in cell order; <c>Tools/AssetGen</c> lays the texture out from the same string.</summary>
     public const string Characters =
-        " !\"#$%&'()*+,-./0123456789:;<=>?@ABCDEFGHIJKLMNOPQRSTUVWXYZ[\\]^_`abcdefghijklmnopqrstuvwxyz{|}~°±·×é—→";
+        " !\"#$%&'()*+,-./0123456789:;<=>?@ABCDEFGHIJKLMNOPQRSTUVWXYZ[\\]^_`abcdefghijklmnopqrstuvwxyz{|}~°±·×é—→⊗";
 
     /// <summary>Texels per character: the 5x7 glyph and one column and row of spacing.</summary>
     public const int CharWidth = 6, CharHeight = 8, LineHeight = 9;
@@ -46,7 +46,7 @@ public sealed class OverlayText : IDisposable
     public static int CellOf(char c)
     {
         int i = Characters.IndexOf(c);
-        return i >= 0 ? i : Characters.IndexOf(c == '–' ? '-' : '?');
+        return i >= 0 ? i : Characters.IndexOf(c is '–' or '−' ? '-' : '?');
     }
 
     /// <summary>

@@ -114,7 +114,7 @@ public class OverlayTests
     {
         var missing = SceneCatalog.All.SelectMany(s => (s.Section + s.SectionTitle + s.Title + s.Teaches + s.Keys).ToCharArray())
             .Concat(MainGameWindow.HostKeyTable.SelectMany(k => k.Keys + k.Does))
-            .Where(c => OverlayText.Characters.IndexOf(c) < 0).Distinct().ToArray();
+            .Where(c => OverlayText.CellOf(c) == OverlayText.CellOf('?') && c != '?').Distinct().ToArray();
         Assert.That(missing, Is.Empty, "characters the overlay would show as '?'");
     }
 

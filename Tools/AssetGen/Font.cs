@@ -109,6 +109,7 @@ public static class Font
         ['×'] = [".....", "#...#", ".#.#.", "..#..", ".#.#.", "#...#", "....."],
         ['é'] = ["...#.", "..#..", ".###.", "#...#", "#####", "#....", ".###."],
         ['—'] = [".....", ".....", ".....", "#####", ".....", ".....", "....."],
+        ['⊗'] = [".###.", "#...#", "##.##", "#.#.#", "##.##", "#...#", ".###."],
         ['→'] = [".....", "..#..", "...#.", "#####", "...#.", "..#..", "....."],
     };
 
@@ -120,7 +121,7 @@ public static class Font
     /// The overlay that reads the texture keeps the same string (a test holds the two together).
     /// </summary>
     public static readonly string SheetCharacters =
-        new string(Enumerable.Range(32, 95).Select(c => (char)c).ToArray()) + "°±·×é—→";
+        new string(Enumerable.Range(32, 95).Select(c => (char)c).ToArray()) + "°±·×é—→⊗";
 
     /// <summary>Cells of the font texture: 16 across, 8x8 texels each, the glyph in the top-left 5x7.</summary>
     public const int SheetColumns = 16, CellSize = 8;
