@@ -68,7 +68,9 @@ public sealed class MainGameWindow : GameWindow
     bool showingHelp, browsing;
     double fps;
     Comparison? comparison; // an exercise: the student's scene and the reference, in step
-    static readonly GraphicsMode Mode = new(new ColorFormat(8, 8, 8, 8), 24, 8);
+    // The offscreen context's buffers: 24-bit depth, 8-bit stencil (1.11's shadows and mirror), no
+    // multisampling, a 16-bit accumulation buffer (1.11's motion blur), so both hosts show the same frame.
+    static readonly GraphicsMode Mode = new(new ColorFormat(8, 8, 8, 8), 24, 8, 0, new ColorFormat(16, 16, 16, 16));
 
     MainGameWindow(int sceneIndex)
         : base(DefaultWidth, DefaultHeight, Mode, "Game Name")

@@ -35,12 +35,15 @@ public static class BenchCommand
 
     public static readonly int[] DefaultTriangles = [10_000, 100_000, 1_000_000];
     public static readonly string[] MethodNames = ["immediate mode", "vertex arrays", "VBO"];
+    public const int MinTriangles = 2, MaxTriangles = 20_000_000;
+    public const double MinSeconds = 0.001, MaxSeconds = 60;
 
     public static Command Create()
     {
-        var triangles = new Option<int[]>("--triangles") { Description = "Mesh sizes in triangles (repeatable).", DefaultValueFactory = _ => DefaultTriangles };
-        var seconds = new Option<double>("--seconds") { Description = "Time of one sample (one cell in one round).", DefaultValueFactory = _ => 0.25 };
-        var rounds = new Option<int>("--rounds") { Description = "Interleaved rounds after the warm-up; each cell is the median over them.", DefaultValueFactory = _ => 7 };
+        var triangles = OptionValues.Ints("--triangles", "Mesh sizes in triangles (repeatable)", MinTriangles, MaxTriangles);
+        triangles.DefaultValueFactory = _ => DefaultTriangles;
+        var seconds = OptionValues.Seconds("--seconds", "Time of one sample (one cell in one round)", MinSeconds, MaxSeconds, 0.25);
+        var rounds = OptionValues.Int("--rounds", "Interleaved rounds after the warm-up; each cell is the median over them", 1, 100, 7);
         var size = new Option<string>("--size") { Description = "Offscreen image size WxH.", DefaultValueFactory = _ => Program.DefaultSize };
         var vertexPath = new Option<VertexPath[]>("--vertex-path")
         {
@@ -63,14 +66,10 @@ public static class BenchCommand
         public double VboOverImmediate => InterleavedRounds.Ratio(Methods[2], Methods[0]);
     }
 
-    /// <exception cref="UserError">A mesh size, the time or the rounds are out of range.</exception>
+    /// <exception cref="UserError">The chart is not named *.png.</exception>
     static int Run(int[] triangles, double seconds, int rounds, (int Width, int Height) size, VertexPath[] vertexPaths, bool reverse, string? chart)
     {
         if (triangles.Length == 0) triangles = DefaultTriangles;
-        foreach (var t in triangles)
-            if (t < 2 || t > 20_000_000) throw new UserError($"--triangles {t} is outside 2..20000000");
-        if (!(seconds > 0 && seconds <= 60)) throw new UserError($"--seconds {seconds.ToString(CultureInfo.InvariantCulture)} is outside (0, 60]");
-        if (rounds < 1 || rounds > 100) throw new UserError($"--rounds {rounds} is outside 1..100");
         if (chart != null && !chart.EndsWith(".png", StringComparison.OrdinalIgnoreCase)) throw new UserError($"--chart {chart}: the chart is written as PNG, name it *.png");
         var frames = new[] { VertexPath.None }.Concat(vertexPaths.Where(v => v != VertexPath.None)).Distinct().ToArray();
 
@@ -108,7 +107,10 @@ public static class BenchCommand
                         Console.WriteLine($"| {mesh.TriangleCount.ToString("N0", CultureInfo.InvariantCulture)} | {FrameName(frame)} | " +
                             $"{string.Join(" | ", cells.Select(Format))} | {Ratio(row.ArraysOverImmediate)} | {Ratio(row.VboOverImmediate)} |");
                     }
-                    Console.Error.WriteLine($"bench: {mesh.TriangleCount} triangles: {warmup}");
+                    // How much the warm-up mattered: a cell's first (cold) rate against its final median.
+                    var cold = results.Select(r => r.FirstRate / r.Median).ToArray();
+                    Console.Error.WriteLine($"bench: {mesh.TriangleCount} triangles: {warmup}; first warm-up round at " +
+                        $"{cold.Min().ToString("P0", CultureInfo.InvariantCulture)}..{cold.Max().ToString("P0", CultureInfo.InvariantCulture)} of the final medians");
                 }
                 finally
                 {

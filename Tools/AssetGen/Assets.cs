@@ -11,8 +11,8 @@ namespace AssetGen;
 /// </summary>
 public static class Assets
 {
-    /// <summary>File name → PNG bytes, for every asset in <c>Assets/</c>.</summary>
-    public static IReadOnlyList<(string Name, byte[] Png)> All() =>
+    /// <summary>Path under <c>Assets/</c> → file bytes, for every asset: the textures here, the meshes of <see cref="Meshes"/>.</summary>
+    public static IReadOnlyList<(string Name, byte[] Bytes)> All() =>
     [
         ("crazy_taxi.png", EncodeRgb(CrazyTaxi())),
         ("houses.png", Png.Encode(Houses())),
@@ -21,6 +21,7 @@ public static class Assets
         ("checker.png", EncodeRgb(Checker())),
         ("font.png", Png.Encode(Font.Sheet())),
         .. SurfaceAssets.All().Select(a => (a.Name, a.Alpha ? Png.Encode(a.Image) : EncodeRgb(a.Image))),
+        .. Meshes.All(),
     ];
 
     // The book's atlas rectangles (X, Y, W, H), top-left origin.
