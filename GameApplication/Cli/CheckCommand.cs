@@ -33,9 +33,13 @@ public static class CheckCommand
         var memory = OptionValues.Int("--memory", "Megabytes of managed heap a student's process may use (the whole process: twice that)",
             IsolationLimits.MinMemoryMegabytes, IsolationLimits.MaxMemoryMegabytes, IsolationLimits.DefaultMemoryMegabytes);
         var isolation = new Option<Isolation>("--isolation") { Hidden = true, DefaultValueFactory = _ => DefaultIsolation };
+        var classDir = new Option<string?>("--class") { Description = "A class: DIR holds one folder (with the student's .dll) or one .dll per student; checks everyone and writes a roster page and roster.csv into --out, each student's report in --out/<student>/." };
         var command = new Command("check", "Check exercises: render the student's scene offscreen, in a process of its own, at the reference's golden frames and compare.")
-            { ids, all, assembly, reference, outDir, timeout, memory, isolation };
-        command.SetAction(r => Run(r.GetValue(ids) ?? [], r.GetValue(all), r.GetValue(assembly), r.GetValue(reference), r.GetValue(outDir)!,
+            { ids, all, assembly, reference, outDir, timeout, memory, isolation, classDir };
+        command.SetAction(r => r.GetValue(classDir) is { } students
+            ? ClassRoster.Run(students, r.GetValue(ids) ?? [], r.GetValue(all), r.GetValue(assembly), r.GetValue(reference), r.GetValue(outDir)!,
+                new IsolationLimits(TimeSpan.FromSeconds(r.GetValue(timeout)), r.GetValue(memory)), r.GetValue(isolation), r.InvocationConfiguration.Output, r.InvocationConfiguration.Error)
+            : Run(r.GetValue(ids) ?? [], r.GetValue(all), r.GetValue(assembly), r.GetValue(reference), r.GetValue(outDir)!,
             new IsolationLimits(TimeSpan.FromSeconds(r.GetValue(timeout)), r.GetValue(memory)), r.GetValue(isolation), r.InvocationConfiguration.Output, r.InvocationConfiguration.Error));
         return command;
     }
@@ -55,13 +59,21 @@ public static class CheckCommand
         if (exercises.Count == 0) throw new UserError("the catalogue has no exercises yet");
         if (assemblyPath != null) ExerciseDiscovery.CheckStudentAssembly(assemblyPath);
         CheckReport.Prepare(OptionValues.CheckOutput("--out", outDir, isFolder: true));
+        var results = CheckOne(exercises, assemblyPath, reference, outDir, new References(exercises, limits.Timeout), limits, isolation, stdout, stderr, out string page);
+        int passed = results.Count(r => r.Passed);
+        string who = reference ? "the reference solutions" : assemblyPath != null ? Path.GetFileName(assemblyPath) : "the in-tree starters";
+        stdout.WriteLine($"{passed} of {results.Count} passed ({who}); report: {page}");
+        return passed == results.Count ? ExitCodes.Success : ExitCodes.Failure;
+    }
 
+    /// <summary>Checks one student's exercises (or the references) and writes their report into <paramref name="outDir"/>.</summary>
+    internal static List<ExerciseResult> CheckOne(IReadOnlyList<SceneInfo> exercises, string? assemblyPath, bool reference, string outDir,
+        References references, IsolationLimits limits, Isolation isolation, TextWriter stdout, TextWriter stderr, out string page)
+    {
         string who = reference ? "the reference solutions" : assemblyPath != null ? Path.GetFileName(assemblyPath) : "the in-tree starters";
         var results = new List<ExerciseResult>();
         var strays = new List<string>();
         int idWidth = exercises.Max(e => e.Id.Length);
-        // The references are ours: they render here, one after the other, while the student's processes run.
-        var references = new References(exercises, limits.Timeout);
         using (var progress = new Progress("check", exercises.Count, stdout))
         {
             void Done(SceneInfo exercise, string student, ExerciseChecker.RenderOutcome outcome)
@@ -95,10 +107,8 @@ public static class CheckCommand
         }
         foreach (var stray in strays)
             stderr.WriteLine($"warning: {assemblyPath} marks a class [Exercise(\"{stray}\")], but there is no such exercise (see `list`)");
-        string page = CheckReport.Write(outDir, $"Exercise check: {who}", results);
-        int passed = results.Count(r => r.Passed);
-        stdout.WriteLine($"{passed} of {results.Count} passed ({who}); report: {page}");
-        return passed == results.Count ? ExitCodes.Success : ExitCodes.Failure;
+        page = CheckReport.Write(outDir, $"Exercise check: {who}", results);
+        return results;
     }
 
     static string StudentLabel(string? assemblyPath) => assemblyPath != null ? Path.GetFileNameWithoutExtension(assemblyPath) : "GameApplication";
@@ -106,7 +116,7 @@ public static class CheckCommand
     public static string FormatLine(ExerciseResult r, int idWidth = 0) => $"{(r.Passed ? "PASS" : "FAIL")}  {r.Exercise.Id.PadRight(idWidth)}  {r.Describe()}";
 
     /// <exception cref="UserError">Unknown id, or a scene that is not an exercise.</exception>
-    static SceneInfo FindExercise(string id)
+    internal static SceneInfo FindExercise(string id)
     {
         var scene = SceneCatalog.Find(id);
         if (!scene.IsExercise)
@@ -114,8 +124,11 @@ public static class CheckCommand
         return scene;
     }
 
-    /// <summary>The reference renders, made in order on a thread of their own, ahead of the students' results that need them.</summary>
-    sealed class References
+    /// <summary>
+    /// The reference renders, made in order on a thread of their own, ahead of the students' results that need them
+    /// (the references are ours: they render here, while the students' processes run; a class shares one set).
+    /// </summary>
+    internal sealed class References
     {
         readonly Dictionary<string, Task<ExerciseChecker.RenderOutcome>> renders = [];
 

@@ -112,9 +112,8 @@ public class WindowHostTests
             if (source == null || !File.Exists(Path.Combine(root, source))) problems.Add($"{scene.Id}: no source file {source}");
             else if (!File.ReadAllText(Path.Combine(root, source)).Contains($"class {scene.Create().GetType().Name}"))
                 problems.Add($"{scene.Id}: {source} does not declare {scene.Create().GetType().Name}");
-            // A chapter without its page yet is the docs check's finding (`docs`, RepositoryDocsTests), not repeated here.
-            var page = Path.Combine(root, SceneSource.DocsPage(scene));
-            if (File.Exists(page) && !File.ReadAllText(page).Contains($"Tests/Goldens/{scene.Id}/")) problems.Add($"{scene.Id}: {SceneSource.DocsPage(scene)} shows no picture of it");
+            // The page exists; that it pictures every scene is the docs check's job (`docs`, RepositoryDocsTests).
+            if (!File.Exists(Path.Combine(root, SceneSource.DocsPage(scene)))) problems.Add($"{scene.Id}: no {SceneSource.DocsPage(scene)}");
         }
         Assert.That(problems, Is.Empty);
         Assert.That(SceneSource.SourceFile(SceneCatalog.Find("primitives-sample").Create().GetType()),

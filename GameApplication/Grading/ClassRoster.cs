@@ -1,0 +1,151 @@
+using System.Globalization;
+using System.Net;
+using System.Text;
+using GameApplication.Cli;
+using GameFramework;
+
+namespace GameApplication.Grading;
+
+/// <summary>One student of a class: their name (the folder's or the .dll's), their results, or why they could not be checked.</summary>
+public sealed record StudentRow(string Student, string? Assembly, IReadOnlyList<ExerciseResult> Results, string? Problem)
+{
+    public int Passed => Results.Count(r => r.Passed);
+}
+
+/// <summary>
+/// <c>check --all --class DIR</c>: every student of a class in one run. DIR holds one folder per student (with the
+/// student's built .dll in it or in its bin/) or one .dll per student. Each student is checked as
+/// <c>check --assembly</c> would, in processes of their own, so one student's crash, hang or missing file is that
+/// student's FAIL and never stops the others; each gets a report in OUT/&lt;student&gt;/, and OUT/index.html is the
+/// roster (students × exercises, each cell linking to the student's report) with OUT/roster.csv for a gradebook.
+/// </summary>
+public static class ClassRoster
+{
+    public static int Run(string classDir, string[] ids, bool all, string? assemblyPath, bool reference, string outDir, IsolationLimits limits,
+        Isolation isolation, TextWriter stdout, TextWriter stderr)
+    {
+        if (assemblyPath != null || reference) throw new UserError("--class checks the students in DIR; it takes neither --assembly nor --reference");
+        if (all == ids.Length > 0) throw new UserError("give exercise ids or --all (not both, not neither)");
+        if (!Directory.Exists(classDir)) throw new UserError($"--class {classDir}: no such folder");
+        var exercises = all ? CheckCommand.Exercises : ids.Distinct().Select(CheckCommand.FindExercise).ToList();
+        var students = Students(classDir);
+        if (students.Count == 0) throw new UserError($"--class {classDir}: no student folders or .dll files in it");
+        string folder = OptionValues.CheckOutput("--out", outDir, isFolder: true);
+        Directory.CreateDirectory(folder);
+
+        var references = new CheckCommand.References(exercises, limits.Timeout);
+        var rows = new List<StudentRow>();
+        foreach (var (name, assembly, problem) in students)
+        {
+            stdout.WriteLine($"== {name}");
+            if (problem != null)
+            {
+                stdout.WriteLine($"FAIL  {name}: {problem}");
+                rows.Add(new(name, assembly, [], problem));
+                continue;
+            }
+            string studentOut = Path.Combine(folder, name);
+            try
+            {
+                ExerciseDiscovery.CheckStudentAssembly(assembly!);
+                Directory.CreateDirectory(studentOut);
+                CheckReport.Prepare(studentOut);
+                var results = CheckCommand.CheckOne(exercises, assembly, false, studentOut, references, limits, isolation, stdout, stderr, out _);
+                rows.Add(new(name, assembly, results, null));
+                stdout.WriteLine($"{results.Count(r => r.Passed)} of {results.Count} passed ({name})");
+            }
+            catch (UserError e)
+            {
+                stdout.WriteLine($"FAIL  {name}: {e.Message}");
+                rows.Add(new(name, assembly, [], e.Message));
+            }
+        }
+        string page = Write(folder, exercises, rows);
+        int everything = rows.Count(r => r.Problem == null && r.Passed == exercises.Count);
+        stdout.WriteLine($"{everything} of {rows.Count} students passed every exercise; roster: {page}");
+        return everything == rows.Count ? ExitCodes.Success : ExitCodes.Failure;
+    }
+
+    /// <summary>The students of DIR in name order: each sub-folder (its .dll) and each .dll directly in DIR.</summary>
+    public static List<(string Name, string? Assembly, string? Problem)> Students(string classDir)
+    {
+        var students = new List<(string, string?, string?)>();
+        foreach (var dll in Directory.GetFiles(classDir, "*.dll"))
+            students.Add((Path.GetFileNameWithoutExtension(dll), dll, null));
+        foreach (var dir in Directory.GetDirectories(classDir))
+        {
+            string name = Path.GetFileName(dir);
+            // The student's own assembly: the .dll files of the folder (or of its build output) that are not the companion's.
+            var candidates = Directory.GetFiles(dir, "*.dll").Where(IsStudents).ToList();
+            if (candidates.Count == 0)
+                candidates = Directory.GetFiles(dir, "*.dll", SearchOption.AllDirectories)
+                    .Where(f => !f.Contains($"{Path.DirectorySeparatorChar}obj{Path.DirectorySeparatorChar}") && IsStudents(f)).ToList();
+            var names = candidates.Select(Path.GetFileName).Distinct(StringComparer.OrdinalIgnoreCase).ToList();
+            students.Add(names.Count == 1
+                ? (name, candidates.OrderBy(f => f.Length).First(), null)
+                : (name, null, names.Count == 0 ? $"no .dll in {name}/ (hand in the built assembly)" : $"several assemblies in {name}/: {string.Join(", ", names.Order(StringComparer.Ordinal))}"));
+        }
+        return students.OrderBy(s => s.Item1, StringComparer.Ordinal).ToList();
+    }
+
+    static readonly string[] Companion = ["GameFramework", "Math_Implementation", "OpenTK", "GameApplication", "StbImageSharp", "StbImageWriteSharp"];
+
+    static bool IsStudents(string dll) => !Companion.Contains(Path.GetFileNameWithoutExtension(dll), StringComparer.OrdinalIgnoreCase);
+
+    /// <summary>Writes index.html (the roster) and roster.csv; returns the page's path.</summary>
+    public static string Write(string folder, IReadOnlyList<SceneInfo> exercises, IReadOnlyList<StudentRow> rows)
+    {
+        static string E(string text) => WebUtility.HtmlEncode(text);
+        var html = new StringBuilder("<!doctype html><html lang=en><meta charset=utf-8><title>Class roster</title>");
+        html.Append("""
+            <style>
+            body{font-family:system-ui,sans-serif;margin:1.5em;color:#222}
+            table{border-collapse:collapse}td,th{border:1px solid #ccc;padding:.25em .5em;text-align:center}
+            th.ex{writing-mode:vertical-rl;transform:rotate(180deg);font-weight:normal;font-size:.85em}
+            td.PASS{background:#d7f5d7}td.FAIL{background:#f8d3d3}td.student{text-align:left}td.problem{text-align:left;color:#a00}
+            a{color:inherit}
+            </style>
+            """);
+        int complete = rows.Count(r => r.Problem == null && r.Passed == exercises.Count);
+        html.Append($"<h1>Class roster</h1><p class=summary>{rows.Count} students, {exercises.Count} exercises: " +
+            $"<span id=complete>{complete}</span> passed every exercise, <span id=checked>{rows.Count(r => r.Problem == null)}</span> could be checked. " +
+            "Each cell links to the student's report.</p>");
+        html.Append("<table class=roster><tr><th>student</th><th>passed</th>");
+        foreach (var e in exercises) html.Append($"<th class=ex>{E(e.Id)}</th>");
+        html.Append("</tr>");
+        foreach (var row in rows)
+        {
+            html.Append($"<tr class=student-row><td class=student>{(row.Problem == null ? $"<a href=\"{E(Uri.EscapeDataString(row.Student))}/index.html\">{E(row.Student)}</a>" : E(row.Student))}</td>");
+            html.Append($"<td class=passed>{row.Passed}/{exercises.Count}</td>");
+            if (row.Problem != null)
+            {
+                html.Append($"<td class=problem colspan={exercises.Count}>{E(row.Problem)}</td></tr>");
+                continue;
+            }
+            foreach (var e in exercises)
+            {
+                var r = row.Results.FirstOrDefault(x => x.Exercise.Id == e.Id);
+                string verdict = r?.Passed == true ? "PASS" : "FAIL";
+                html.Append($"<td class={verdict} title=\"{E(r?.Describe() ?? "not checked")}\"><a href=\"{E(Uri.EscapeDataString(row.Student))}/index.html#{E(e.Id)}\">{verdict}</a></td>");
+            }
+            html.Append("</tr>");
+        }
+        html.Append("</table></html>\n");
+        string page = Path.Combine(folder, "index.html");
+        AtomicFile.WriteAllText(page, html.ToString());
+        AtomicFile.WriteAllText(Path.Combine(folder, "roster.csv"), Csv(exercises, rows));
+        return page;
+    }
+
+    /// <summary>One row per student: name, exercises passed, then PASS/FAIL per exercise, then the problem if any.</summary>
+    public static string Csv(IReadOnlyList<SceneInfo> exercises, IReadOnlyList<StudentRow> rows)
+    {
+        static string Field(string text) => text.Contains(',') || text.Contains('"') || text.Contains('\n') ? $"\"{text.Replace("\"", "\"\"")}\"" : text;
+        var csv = new StringBuilder("student,passed," + string.Join(',', exercises.Select(e => Field(e.Id))) + ",problem\n");
+        foreach (var row in rows)
+            csv.Append(Field(row.Student)).Append(',').Append(row.Passed.ToString(CultureInfo.InvariantCulture)).Append(',')
+                .Append(string.Join(',', exercises.Select(e => row.Problem != null ? "" : row.Results.FirstOrDefault(r => r.Exercise.Id == e.Id)?.Passed == true ? "PASS" : "FAIL")))
+                .Append(',').Append(Field(row.Problem ?? "")).Append('\n');
+        return csv.ToString();
+    }
+}

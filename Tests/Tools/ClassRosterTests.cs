@@ -1,0 +1,107 @@
+using Tests.Support;
+
+namespace Tests.Tools;
+
+/// <summary>
+/// <c>check --class DIR</c> on a made-up class: one student passes everything, one fails an exercise, one throws in one
+/// and hangs in the other, one handed in no assembly. Nobody stops the others; the roster and its CSV say who did what.
+/// </summary>
+public class ClassRosterTests
+{
+    const string Usings = """
+        using System.Threading;
+        using GameFramework;
+        using GameFramework.Exercises;
+        using OpenTK.Graphics.OpenGL;
+        using OpenTK.Input;
+        """;
+
+    const string Squares = """
+        [Exercise("polygon-modes")]
+        public class Squares : Game
+        {
+            static void Square(float centre)
+            {
+                GL.Begin(PrimitiveType.Polygon);
+                GL.Vertex2(centre - 0.15f, -0.15f); GL.Vertex2(centre + 0.15f, -0.15f);
+                GL.Vertex2(centre + 0.15f, 0.15f); GL.Vertex2(centre - 0.15f, 0.15f);
+                GL.End();
+            }
+
+            public override void Render()
+            {
+                GL.PolygonMode(MaterialFace.Front, PolygonMode.Line); Square(-0.8f);
+                GL.PolygonMode(MaterialFace.Back, PolygonMode.Point); Square(-0.4f);
+                GL.PolygonMode(MaterialFace.FrontAndBack, PolygonMode.Fill); Square(0.0f);
+                GL.PolygonMode(MaterialFace.Back, PolygonMode.Line); Square(0.4f);
+                GL.PolygonMode(MaterialFace.FrontAndBack, PolygonMode.Line); Square(0.8f);
+                GL.PolygonMode(MaterialFace.FrontAndBack, PolygonMode.Fill);
+            }
+        }
+        """;
+
+    static string Culling(bool toggles) => $$"""
+        [Exercise("culling")]
+        public class Winding : Game
+        {
+            bool clockwise;
+            public override void Initialize() { GL.Enable(EnableCap.CullFace); GL.CullFace(CullFaceMode.Back); }
+            public override void Update(float dTime) { if ({{(toggles ? "true" : "false")}} && Input.KeyPressed(Key.Space)) clockwise = !clockwise; }
+            public override void Render()
+            {
+                GL.FrontFace(clockwise ? FrontFaceDirection.Cw : FrontFaceDirection.Ccw);
+                GL.Begin(PrimitiveType.Triangles);
+                GL.Vertex2(0.5f, 0.5f); GL.Vertex2(-0.5f, -0.5f); GL.Vertex2(0.5f, -0.5f);
+                GL.End();
+            }
+        }
+        """;
+
+    const string Broken = """
+        [Exercise("polygon-modes")]
+        public class Throws : Game { public override void Initialize() => throw new System.InvalidOperationException("forgot the squares"); }
+
+        [Exercise("culling")]
+        public class Hangs : Game { public override void Update(float dTime) { while (true) Thread.SpinWait(1000); } }
+        """;
+
+    [Test]
+    public void EveryStudentIsCheckedAndTheRosterSaysWhoPassedWhat()
+    {
+        string work = Path.Combine(TestContext.CurrentContext.WorkDirectory, "roster-test");
+        if (Directory.Exists(work)) Directory.Delete(work, recursive: true);
+        string classDir = Path.Combine(work, "class"), outDir = Path.Combine(work, "out");
+        Directory.CreateDirectory(Path.Combine(classDir, "dave")); // handed in nothing
+        foreach (var (student, source) in new[]
+                 {
+                     ("alice", Squares + Culling(toggles: true)),
+                     ("bob", Squares + Culling(toggles: false)),
+                     ("carol", Broken),
+                 })
+        {
+            string dll = StudentAssemblies.Build($"Roster_{student}", Usings + $"\nnamespace {student};\n" + source);
+            Directory.CreateDirectory(Path.Combine(classDir, student));
+            File.Copy(dll, Path.Combine(classDir, student, Path.GetFileName(dll)));
+        }
+
+        var result = Cli.Run("check", "polygon-modes", "culling", "--class", classDir, "--out", outDir, "--timeout", "15");
+        Assert.That(result.ExitCode, Is.EqualTo(1), result.Stdout + result.Stderr);
+        var csv = File.ReadAllLines(Path.Combine(outDir, "roster.csv"));
+        Assert.Multiple(() =>
+        {
+            Assert.That(csv[0], Is.EqualTo("student,passed,polygon-modes,culling,problem"));
+            Assert.That(csv[1], Is.EqualTo("alice,2,PASS,PASS,"));
+            Assert.That(csv[2], Is.EqualTo("bob,1,PASS,FAIL,"));
+            Assert.That(csv[3], Is.EqualTo("carol,0,FAIL,FAIL,"));
+            Assert.That(csv[4], Does.StartWith("dave,0,,,").And.Contain("no .dll"));
+            Assert.That(result.Stdout, Does.Contain("1 of 4 students passed every exercise"));
+        });
+        string roster = File.ReadAllText(Path.Combine(outDir, "index.html"));
+        Assert.That(roster, Does.Contain("href=\"alice/index.html#culling\">PASS").And.Contain("href=\"bob/index.html#culling\">FAIL"));
+        string carol = File.ReadAllText(Path.Combine(outDir, "carol", "summary.csv"));
+        Assert.That(carol, Does.Contain("forgot the squares").And.Contain("timed out"), "carol's report says what happened");
+        foreach (var student in new[] { "alice", "bob", "carol" })
+            Assert.That(File.Exists(Path.Combine(outDir, student, "index.html")), Is.True, student);
+        TestContext.AddTestAttachment(Path.Combine(outDir, "index.html"), "the roster page");
+    }
+}
