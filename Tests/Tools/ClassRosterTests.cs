@@ -8,7 +8,7 @@ namespace Tests.Tools;
 /// </summary>
 public class ClassRosterTests
 {
-    const string Usings = """
+    internal const string Usings = """
         using System.Threading;
         using GameFramework;
         using GameFramework.Exercises;
@@ -16,7 +16,7 @@ public class ClassRosterTests
         using OpenTK.Input;
         """;
 
-    const string Squares = """
+    internal const string Squares = """
         [Exercise("polygon-modes")]
         public class Squares : Game
         {
@@ -40,7 +40,7 @@ public class ClassRosterTests
         }
         """;
 
-    static string Culling(bool toggles) => $$"""
+    internal static string Culling(bool toggles) => $$"""
         [Exercise("culling")]
         public class Winding : Game
         {
@@ -57,7 +57,7 @@ public class ClassRosterTests
         }
         """;
 
-    const string Broken = """
+    internal const string Broken = """
         [Exercise("polygon-modes")]
         public class Throws : Game { public override void Initialize() => throw new System.InvalidOperationException("forgot the squares"); }
 

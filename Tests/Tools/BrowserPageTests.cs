@@ -1,0 +1,132 @@
+using System.Text.RegularExpressions;
+using GameApplication;
+using GameApplication.Cli;
+using Microsoft.Playwright;
+using Tests.Support;
+
+namespace Tests.Tools;
+
+/// <summary>
+/// The HTML pages the tools write, opened in a real browser (Playwright for .NET driving the system's Chromium, as
+/// Debian's chromium package installs it; .ci/run installs it): every image has loaded, every link resolves, the
+/// summary's counts match the rows, and a screenshot of each page is attached to the test.
+/// </summary>
+[NonParallelizable]
+public class BrowserPageTests
+{
+    static readonly string[] Candidates = ["/usr/bin/chromium", "/usr/bin/chromium-browser", "/usr/lib/chromium/chromium"];
+
+    static string Chromium() =>
+        Candidates.FirstOrDefault(File.Exists)
+        ?? throw new IgnoreException("no Chromium installed (`apt-get install chromium`, as .ci/run does): the HTML pages are not opened in a browser");
+
+    static async Task<T> WithPage<T>(string file, string name, Func<IPage, Task<T>> check, bool hasImages = true)
+    {
+        using var playwright = await Playwright.CreateAsync();
+        await using var browser = await playwright.Chromium.LaunchAsync(new() { ExecutablePath = Chromium(), Headless = true, Args = ["--no-sandbox"] });
+        var page = await browser.NewPageAsync(new() { ViewportSize = new() { Width = 1280, Height = 900 } });
+        await page.GotoAsync(new Uri(file).AbsoluteUri, new() { WaitUntil = WaitUntilState.Load });
+        string shot = Path.Combine(TestContext.CurrentContext.WorkDirectory, $"browser-{name}.png");
+        await page.ScreenshotAsync(new() { Path = shot, FullPage = true });
+        TestContext.AddTestAttachment(shot, $"{name} in Chromium");
+
+        int images = await page.EvaluateAsync<int>("() => document.images.length");
+        var broken = await page.EvaluateAsync<string[]>("() => [...document.images].filter(i => !(i.complete && i.naturalWidth > 0)).map(i => i.getAttribute('src'))");
+        if (hasImages) Assert.That(images, Is.GreaterThan(0), $"{name} has pictures");
+        Assert.That(broken, Is.Empty, $"{name}: images that did not load");
+        await AssertLinksResolve(browser, page, name);
+        return await check(page);
+    }
+
+    /// <summary>Every link to a file points at one that exists, and every #fragment at an element of that page.</summary>
+    static async Task AssertLinksResolve(IBrowser browser, IPage page, string name)
+    {
+        var links = await page.EvaluateAsync<string[]>("() => [...document.querySelectorAll('a[href]')].map(a => a.href)");
+        var problems = new List<string>();
+        var checkedPages = new Dictionary<string, IPage>();
+        foreach (var link in links.Distinct())
+        {
+            var uri = new Uri(link);
+            if (uri.Scheme != "file") continue; // the pages link only their own files; nothing on the network is fetched here
+            string path = Uri.UnescapeDataString(uri.AbsolutePath);
+            if (!File.Exists(path)) { problems.Add($"{link}: no such file"); continue; }
+            if (uri.Fragment.Length <= 1 || !path.EndsWith(".html", StringComparison.Ordinal)) continue;
+            if (!checkedPages.TryGetValue(path, out var target))
+            {
+                target = await browser.NewPageAsync();
+                await target.GotoAsync(new Uri(path).AbsoluteUri);
+                checkedPages[path] = target;
+            }
+            string id = Uri.UnescapeDataString(uri.Fragment[1..]);
+            if (!await target.EvaluateAsync<bool>("id => document.getElementById(id) !== null", id)) problems.Add($"{link}: no element #{id}");
+        }
+        Assert.That(links, Is.Not.Empty, $"{name} has links");
+        Assert.That(problems, Is.Empty, $"{name}: links that do not resolve");
+    }
+
+    static string Folder(string name)
+    {
+        string folder = Path.Combine(TestContext.CurrentContext.WorkDirectory, name);
+        if (Directory.Exists(folder)) Directory.Delete(folder, recursive: true);
+        return folder;
+    }
+
+    [Test]
+    public async Task TheGalleryInABrowser()
+    {
+        Chromium();
+        string outDir = Folder("browser-gallery");
+        // A few scenes of three chapters, with a docs folder of their pages, so the cards' links have somewhere to go.
+        var scenes = new[] { "primitives-sample", "culling", "mr-roboto", "snow" }.Select(SceneCatalog.Find).ToList();
+        Assert.That(GalleryCommand.Run(outDir, Path.Combine(Repository.Root(), "docs", "chapters"), scenes, TextWriter.Null, TextWriter.Null), Is.Zero);
+        int cards = await WithPage(Path.Combine(outDir, "index.html"), "gallery", async page =>
+        {
+            string summary = await page.InnerTextAsync("body > p");
+            int claimed = int.Parse(Regex.Match(summary, @"^(\d+) scenes").Groups[1].Value);
+            int shown = await page.Locator("div.card").CountAsync();
+            Assert.That(shown, Is.EqualTo(claimed), "the summary's count of scenes = the cards");
+            return shown;
+        });
+        Assert.That(cards, Is.EqualTo(scenes.Count));
+    }
+
+    [Test]
+    public async Task TheRosterAndACheckReportInABrowser()
+    {
+        Chromium();
+        string work = Folder("browser-roster");
+        string classDir = Path.Combine(work, "class"), outDir = Path.Combine(work, "out");
+        foreach (var (student, source) in new[] { ("ann", ClassRosterTests.Squares + ClassRosterTests.Culling(true)), ("ben", ClassRosterTests.Squares + ClassRosterTests.Culling(false)) })
+        {
+            string dll = StudentAssemblies.Build($"Browser_{student}", ClassRosterTests.Usings + $"\nnamespace {student};\n" + source);
+            Directory.CreateDirectory(Path.Combine(classDir, student));
+            File.Copy(dll, Path.Combine(classDir, student, Path.GetFileName(dll)));
+        }
+        var result = Cli.Run("check", "polygon-modes", "culling", "matrix-stack", "--class", classDir, "--out", outDir);
+        Assert.That(result.ExitCode, Is.EqualTo(1), result.Stdout + result.Stderr);
+
+        await WithPage(Path.Combine(outDir, "index.html"), "roster", async page =>
+        {
+            int rows = await page.Locator("tr.student-row").CountAsync();
+            int complete = int.Parse(await page.InnerTextAsync("#complete"));
+            int allPass = await page.EvaluateAsync<int>("() => [...document.querySelectorAll('tr.student-row')].filter(r => r.querySelectorAll('td.FAIL, td.problem').length === 0).length");
+            Assert.That(rows, Is.EqualTo(2), "one row per student");
+            Assert.That(complete, Is.EqualTo(allPass), "the summary's 'passed every exercise' = rows with no FAIL");
+            var passed = await page.EvaluateAsync<string[]>("() => [...document.querySelectorAll('td.passed')].map(t => t.textContent)");
+            var passCells = await page.EvaluateAsync<int[]>("() => [...document.querySelectorAll('tr.student-row')].map(r => r.querySelectorAll('td.PASS').length)");
+            Assert.That(passed, Is.EqualTo(passCells.Select(n => $"{n}/3").ToArray()), "each row's passed count = its PASS cells");
+            return 0;
+        }, hasImages: false); // the roster is a table of verdicts; its links lead to the reports' pictures
+        // A student's check report, reached from the roster's link.
+        await WithPage(Path.Combine(outDir, "ann", "index.html"), "check-report", async page =>
+        {
+            string summary = await page.InnerTextAsync("h1 + p");
+            var m = Regex.Match(summary, @"^(\d+) of (\d+) exercise");
+            int rows = await page.Locator("table.summary tr:has(td)").CountAsync();
+            int passRows = await page.Locator("table.summary td.PASS").CountAsync();
+            Assert.That(int.Parse(m.Groups[2].Value), Is.EqualTo(rows), "the summary's count of exercises = the table's rows");
+            Assert.That(int.Parse(m.Groups[1].Value), Is.EqualTo(passRows), "the summary's passes = the PASS rows");
+            return 0;
+        });
+    }
+}
