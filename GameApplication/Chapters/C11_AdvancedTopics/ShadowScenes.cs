@@ -7,6 +7,15 @@ public static class ShadowScenes
 {
     public static IEnumerable<SceneInfo> All =>
     [
+        new("outline-hack", "1.11.7", "Outlines", "The Borderlands hack", () => new Outlines(OutlineMethod.ScaledHack), [0, 90],
+            "Depth writes off, the head scaled to 1.1, unlit and black, then drawn normally: scaled about the centre, the ears' outline is thick outside and missing where they meet the head.",
+            Keys: "H hack / back-face lines",
+            MustDiffer: [new(90, "outline-right", 90, "the scaled copy is uneven where the back-face lines are even")]),
+        new("outline-right", "1.11.7", "Outlines", "Back faces as thick lines", () => new Outlines(OutlineMethod.BackFaceLines), [0, 90],
+            "The head drawn, then only its back faces (CullFace Front) as 8-pixel black lines with depth test Lequal: an even outline all round, ears and snout included.",
+            Keys: "H hack / back-face lines"),
+        new("outline-silhouette", "1.11.7", "Outlines", "Silhouette edges from the edge list", () => new SilhouetteEdges(), [0, 90],
+            "An edge list with both neighbours of every edge: edges between a triangle facing the eye and one facing away are the silhouette, drawn as black lines as the head turns."),
         new("planar-shadows", "1.11.8", "Planar Shadows", "Projected shadow with the stencil buffer", () => new PlanarShadows(), [0, 60, 150],
             "The shadow matrix (P·L)I − L⊗P flattens the head and the pillar onto the floor, drawn black at 50% only where the floor's stencil is 1 and only once; the light circles.",
             Keys: "S stencil on/off",

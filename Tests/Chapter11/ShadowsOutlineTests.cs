@@ -1,0 +1,82 @@
+using GameApplication.Chapters.C10_Optimization;
+using GameApplication.Chapters.C11_AdvancedTopics;
+using GameFramework;
+using GameFramework.Hosting;
+using GameFramework.Imaging;
+using Math_Implementation;
+using Tests.Support;
+
+namespace Tests.Chapter11;
+
+/// <summary>1.11.7: an outline is black just outside the head's own outline (the head drawn without one);
+/// the silhouette edges our edge list finds are black where they are seen.</summary>
+public class ShadowsOutlineTests
+{
+    static bool Black(RgbaImage image, int x, int y)
+    {
+        var (r, g, b, _) = image[x, y];
+        return Math.Max(r, Math.Max(g, b)) < 60;
+    }
+
+    /// <summary>Background pixels within 2 pixels of the head, as the head draws without an outline.</summary>
+    static List<(int X, int Y)> Ring(RgbaImage plain)
+    {
+        bool Head(int x, int y) => x >= 0 && y >= 0 && x < plain.Width && y < plain.Height && plain[x, y] != (95, 158, 160, 255);
+        var ring = new List<(int, int)>();
+        for (int y = 0; y < plain.Height; y++)
+            for (int x = 0; x < plain.Width; x++)
+            {
+                if (Head(x, y)) continue;
+                bool near = false;
+                for (int dy = -2; dy <= 2 && !near; dy++)
+                    for (int dx = -2; dx <= 2 && !near; dx++) near = Head(x + dx, y + dy);
+                if (near) ring.Add((x, y));
+            }
+        return ring;
+    }
+
+    [TestCase(0)]
+    [TestCase(90)]
+    public void BackFaceLinesBlackenTheWholeRingAroundTheHead(int frame)
+    {
+        var plain = TestRender.Frame(() => new Outlines(OutlineMethod.None), frame);
+        var ring = Ring(plain);
+        Assert.That(ring, Has.Count.GreaterThan(200));
+        var outlined = TestRender.Frame("outline-right", frame);
+        int black = ring.Count(p => Black(outlined, p.X, p.Y));
+        Assert.That(black, Is.GreaterThan(ring.Count * 95 / 100), $"{black} of {ring.Count} ring pixels are black");
+    }
+
+    [TestCase(0)]
+    [TestCase(90)]
+    public void SilhouetteEdgesFromTheEdgeListAreBlackWhereSeen(int frame)
+    {
+        float seconds = frame * SceneDriver.FixedTimestep;
+        var mesh = new EdgeMesh(ObjLoader.Load(Path.Combine(AppContext.BaseDirectory, OBJLoadingExample.ModelPath)).Positions);
+        var model = Outlines.Model(seconds);
+        var world = new EdgeMesh(ObjLoader.Load(Path.Combine(AppContext.BaseDirectory, OBJLoadingExample.ModelPath)).Positions, model);
+        var projection = Matrix4.Perspective(60, TestRender.Width / (float)TestRender.Height, 0.1f, 100);
+        var image = TestRender.Frame("outline-silhouette", frame);
+        int seen = 0, black = 0;
+        // The silhouette from the eye, worked out here: the two triangles of an edge disagree on facing the eye.
+        Vector3 eye = Matrix4.MultiplyPoint(Matrix4.Inverse(model), Outlines.Eye);
+        bool Faces(int t) => Vector3.Dot(mesh.FaceNormals[t], eye - mesh.Vertices[mesh.Triangles[t * 3]]) > 0;
+        var silhouette = mesh.Edges.Where(e => Faces(e.Left) != Faces(e.Right)).Select(e => (mesh.Vertices[e.A], mesh.Vertices[e.B])).ToList();
+        Assert.That(SilhouetteEdges.Silhouette(mesh, seconds), Has.Count.EqualTo(silhouette.Count), "the scene finds the same edges");
+        foreach (var (a, b) in silhouette)
+        {
+            Vector3 mid = Matrix4.MultiplyPoint(model, (a + b) / 2);
+            Vector3 d = mid - Outlines.Eye;
+            bool hidden = false;
+            for (int t = 0; t < world.TriangleCount && !hidden; t++)
+                hidden = ShadowsGeometry.RayTriangle(Outlines.Eye, d, world.Vertices[world.Triangles[t * 3]], world.Vertices[world.Triangles[t * 3 + 1]], world.Vertices[world.Triangles[t * 3 + 2]]) is > 0 and < 0.98f;
+            if (hidden) continue;
+            Vector3 ndc = Matrix4.MultiplyPoint(projection * Outlines.View, mid);
+            var (x, y) = TestRender.NdcToPixel(ndc.X, ndc.Y);
+            seen++;
+            if (Black(image, x, y)) black++;
+        }
+        Assert.That(seen, Is.GreaterThan(30), "visible silhouette edges");
+        Assert.That(black, Is.GreaterThan(seen * 9 / 10), $"{black} of {seen} visible silhouette edge midpoints are black");
+    }
+}
