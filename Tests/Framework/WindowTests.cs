@@ -12,6 +12,7 @@ public class WindowTests
     [TestCase("lighting-scene", 30)]
     [TestCase("textured-planes-ui", 5)]
     [TestCase("snow", 200)]
+    [TestCase("outline-silhouette", 90)]
     public void WindowFrameEqualsOffscreenFrame(string sceneId, int frames)
     {
         if (string.IsNullOrEmpty(Environment.GetEnvironmentVariable("DISPLAY")))
