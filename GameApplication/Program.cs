@@ -1,4 +1,6 @@
 using System.CommandLine;
+using System.Globalization;
+using GameApplication.Cli;
 using GameFramework;
 using GameFramework.Hosting;
 using GameFramework.Imaging;
@@ -17,20 +19,34 @@ public static class Program
     [STAThread]
     public static int Main(string[] args)
     {
+        // What a student, an instructor or CI reads never depends on the machine's locale (LANG=de_DE
+        // would print 98,750 % and parse 0,5).
+        CultureInfo.DefaultThreadCurrentCulture = CultureInfo.DefaultThreadCurrentUICulture = CultureInfo.InvariantCulture;
+        CultureInfo.CurrentCulture = CultureInfo.CurrentUICulture = CultureInfo.InvariantCulture;
+        Interrupt.Install();
+        return Run(args, Console.Out, Console.Error);
+    }
+
+    /// <summary>Parses and runs one command line; the library's exceptions become one line on <paramref name="stderr"/> and an exit code.</summary>
+    public static int Run(string[] args, TextWriter stdout, TextWriter stderr)
+    {
         try
         {
             var parsed = BuildCommands().Parse(args);
             if (parsed.Errors.Count > 0)
             {
-                foreach (var error in parsed.Errors) Console.Error.WriteLine($"error: {error.Message}");
-                Console.Error.WriteLine("Run with --help for usage.");
-                return 2;
+                foreach (var error in parsed.Errors) stderr.WriteLine($"error: {ExitCodes.OneLine(error.Message)}");
+                stderr.WriteLine("Run with --help for usage.");
+                return ExitCodes.Usage;
             }
-            return parsed.Invoke(new InvocationConfiguration { EnableDefaultExceptionHandler = false });
+            // Ctrl+C is Interrupt's (it stops every command at once), not System.CommandLine's (which only cancels a token).
+            return parsed.Invoke(new InvocationConfiguration { EnableDefaultExceptionHandler = false, ProcessTerminationTimeout = null, Output = stdout, Error = stderr });
         }
-        catch (UserError e) { Console.Error.WriteLine($"error: {e.Message}"); return 2; }
-        catch (EnvironmentError e) { Console.Error.WriteLine($"error: {e.Message}"); return 1; }
-        catch (GLErrorException e) { Console.Error.WriteLine($"error: {e.Message}"); return 1; }
+        catch (Exception e) when (ExitCodes.Of(e) is int code)
+        {
+            stderr.WriteLine(ExitCodes.Line(e));
+            return code;
+        }
     }
 
     static RootCommand BuildCommands()
@@ -44,7 +60,7 @@ public static class Program
 
         var ids = new Argument<string[]>("ids") { Description = "Scene ids (see `list`).", Arity = ArgumentArity.ZeroOrMore };
         var all = new Option<bool>("--all") { Description = "Render every scene." };
-        var frames = new Option<int[]>("--frame") { Description = "Frame to render (repeatable); default: the scene's golden frames." };
+        var frames = OptionValues.Ints("--frame", "Frame to render (repeatable); default: the scene's golden frames", 0, OptionValues.MaxFrame);
         var size = new Option<string>("--size") { Description = "Image size WxH.", DefaultValueFactory = _ => DefaultSize };
         var outDir = new Option<string>("--out") { Description = "Output folder; frames go to DIR/<id>/frame-<N>.png.", DefaultValueFactory = _ => "renders" };
         var render = new Command("render", "Render scenes offscreen (OSMesa) to PNG. `render --all --out Tests/Goldens` re-blesses every golden.")
@@ -53,16 +69,22 @@ public static class Program
         root.Subcommands.Add(render);
 
         var windowId = new Argument<string?>("id") { Description = "Scene to open (default: the first).", Arity = ArgumentArity.ZeroOrOne };
-        var windowFrames = new Option<int?>("--frames") { Description = "Run this many fixed 1/60 s frames, save the last with --screenshot, and exit." };
+        var windowFrames = OptionValues.OptionalInt("--frames", "Run this many fixed 1/60 s frames, save the last with --screenshot, and exit", 1, OptionValues.MaxFrame);
         var screenshot = new Option<string?>("--screenshot") { Description = "PNG file for the last frame (with --frames)." };
-        var window = new Command("window", "Open the window on a scene.") { windowId, windowFrames, screenshot };
-        window.SetAction(r => Window(r.GetValue(windowId), r.GetValue(windowFrames), r.GetValue(screenshot)));
+        var windowAssembly = new Option<string?>("--assembly") { Description = "An exercise: the student's .dll with its [Exercise(\"<id>\")] class, shown against the reference (F6 flips, F7 side by side / diff)." };
+        var windowStudent = new Option<bool>("--student") { Description = "An exercise: the in-tree starter of GameApplication/Exercises against the reference." };
+        var view = new Option<string>("--view") { Description = "With --frames on an exercise: student, reference, side or diff.", DefaultValueFactory = _ => "student" };
+        var window = new Command("window", "Open the window on a scene, or on an exercise with the student's scene against the reference.")
+            { windowId, windowFrames, screenshot, windowAssembly, windowStudent, view };
+        window.SetAction(r => Window(r.GetValue(windowId), r.GetValue(windowFrames), r.GetValue(screenshot),
+            r.GetValue(windowAssembly), r.GetValue(windowStudent), Overlay.Comparison.ParseView(r.GetValue(view)!)));
         root.Subcommands.Add(window);
 
         var info = new Command("info", "Print GL vendor, renderer and version of the offscreen context.");
         info.SetAction(_ => Info());
         root.Subcommands.Add(info);
         root.Subcommands.Add(Cli.CheckCommand.Build());
+        root.Subcommands.Add(Grading.CheckWorker.Build());
         root.Subcommands.Add(Cli.GalleryCommand.Build());
         root.Subcommands.Add(Cli.DocsCommand.Build());
         root.Subcommands.Add(Cli.ObjInfoCommand.Create());
@@ -73,30 +95,33 @@ public static class Program
 
     public static string FormatListLine(SceneInfo s) => $"{s.Id,-32}  {s.Section,-8}  {s.Title}{(s.IsExercise ? "  *exercise" : "")}";
 
-    /// <exception cref="UserError">Not of the form WxH with positive numbers.</exception>
+    /// <exception cref="UserError">Not of the form WxH with sides in 1..<see cref="OffscreenContext.MaxSize"/>.</exception>
     public static (int Width, int Height) ParseSize(string text)
     {
         var parts = text.ToLowerInvariant().Split('x');
-        if (parts.Length == 2 && int.TryParse(parts[0], out int w) && int.TryParse(parts[1], out int h))
+        if (parts.Length == 2 && int.TryParse(parts[0], NumberStyles.None, CultureInfo.InvariantCulture, out int w)
+            && int.TryParse(parts[1], NumberStyles.None, CultureInfo.InvariantCulture, out int h))
         {
-            OffscreenContext.CheckSize(w, h);
+            if (w < 1 || h < 1 || w > OffscreenContext.MaxSize || h > OffscreenContext.MaxSize)
+                throw new UserError($"--size {text}: width and height must be 1..{OffscreenContext.MaxSize}");
             return (w, h);
         }
-        throw new UserError($"--size '{text}' is not WxH (for example {DefaultSize})");
+        throw new UserError($"--size '{ExitCodes.OneLine(text)}' is not WxH (for example {DefaultSize})");
     }
 
     static int Render(string[] ids, bool all, int[] frames, (int Width, int Height) size, string outDir)
     {
         if (all == ids.Length > 0) throw new UserError("give scene ids or --all (not both, not neither)");
         var scenes = all ? SceneCatalog.All.ToList() : ids.Select(SceneCatalog.Find).ToList();
-        foreach (var frame in frames)
-            if (frame < 0) throw new UserError($"--frame {frame} is negative");
+        OptionValues.CheckOutput("--out", outDir, isFolder: true);
         using var progress = new Progress("render", scenes.Sum(s => (frames.Length > 0 ? frames : s.GoldenFrames).Distinct().Count()));
+        // One scene after the other on this thread, llvmpipe's own threads rasterising: neither rendering scenes on
+        // several threads nor encoding the PNGs beside the rendering was faster on the 2-core machine (docs/benchmarks.md).
         foreach (var scene in scenes)
         {
             var wanted = frames.Length > 0 ? frames : scene.GoldenFrames;
             progress.Working(scene.Id);
-            foreach (var (frame, image) in OffscreenHost.Render(scene.Create, wanted, size.Width, size.Height, scene.Script))
+            foreach (var (frame, image) in OffscreenHost.Render(scene.Create, wanted, size.Width, size.Height, scene.Script, scene.EveryFrame))
             {
                 var path = Path.Combine(outDir, scene.Id, $"frame-{frame}.png");
                 Png.Write(path, image);
@@ -106,22 +131,33 @@ public static class Program
         return 0;
     }
 
-    static int Window(string? id, int? frames, string? screenshot)
+    static int Window(string? id, int? frames, string? screenshot, string? assemblyPath, bool student, Overlay.CompareView view)
     {
         var scene = id == null ? SceneCatalog.All[0] : SceneCatalog.Find(id);
-        if (frames == null) return RunWindow(scene);
-        if (frames < 1) throw new UserError($"--frames {frames} must be at least 1");
-        if (screenshot == null) throw new UserError("--frames needs --screenshot FILE");
-        using var window = MainGameWindow.Open(scene);
-        var image = window.RunFrames(frames.Value, null);
-        Png.Write(screenshot, image);
+        bool compare = assemblyPath != null || student;
+        if (compare && !scene.IsExercise) throw new UserError($"'{scene.Id}' is a demo, not an exercise: --assembly and --student compare an exercise with its reference");
+        if (screenshot != null) OptionValues.CheckOutput("--screenshot", screenshot, isFolder: false);
+        if (frames == null && screenshot != null) throw new UserError("--screenshot needs --frames N (the frame to save)");
+        if (frames != null && screenshot == null) throw new UserError("--frames needs --screenshot FILE");
+        MainGameWindow Open()
+        {
+            if (!compare) return MainGameWindow.Open(scene);
+            var discovery = new Grading.ExerciseDiscovery(assemblyPath != null ? Grading.ExerciseDiscovery.LoadAssembly(assemblyPath) : Cli.CheckCommand.StarterAssembly);
+            return MainGameWindow.OpenComparison(scene, discovery.Find(scene.Id));
+        }
+        if (frames == null) return RunWindow(Open());
+        using var window = Open();
+        var image = window.RunFrames(frames.Value, null, view);
+        Png.Write(screenshot!, image);
         Console.WriteLine(screenshot);
         return 0;
     }
 
-    static int RunWindow(SceneInfo scene)
+    static int RunWindow(SceneInfo scene) => RunWindow(MainGameWindow.Open(scene));
+
+    static int RunWindow(MainGameWindow opened)
     {
-        using var window = MainGameWindow.Open(scene);
+        using var window = opened;
         Console.WriteLine($"Keys: {MainGameWindow.HostKeys}");
         window.Run(60.0);
         return 0;

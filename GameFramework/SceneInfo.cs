@@ -17,10 +17,12 @@ namespace GameFramework;
 /// <param name="SameAs">An intended byte-identical twin: the golden frames of this scene equal those of another
 /// scene on purpose (a GL/custom twin, a demo whose lesson is that nothing changes), and why. A test lists every
 /// byte-identical pair of goldens of two scenes that no entry explains.</param>
+/// <param name="EveryFrame">The picture depends on state an earlier Render left behind (the lesson of a state
+/// left enabled): hosts render every frame up to a wanted one, as the window does, not only the wanted ones.</param>
 public sealed record SceneInfo(
     string Id, string Section, string SectionTitle, string Title, Func<Game> Create, int[] GoldenFrames,
     string Teaches, string Keys = "", bool IsExercise = false, InputScript? Script = null,
-    LessonDifference[]? MustDiffer = null, Twin? SameAs = null)
+    LessonDifference[]? MustDiffer = null, Twin? SameAs = null, bool EveryFrame = false)
 {
     public string Chapter => string.Join('.', Section.Split('.').Take(2));
 }
@@ -30,7 +32,13 @@ public sealed record SceneInfo(
 /// <param name="OtherId">The scene it is held against (may be this scene's own id).</param>
 /// <param name="OtherFrame">That scene's frame.</param>
 /// <param name="Why">What the difference shows, for the failure message.</param>
-public sealed record LessonDifference(int Frame, string OtherId, int OtherFrame, string Why);
+/// <param name="MinFraction">The least fraction of pixels that must differ: 0.5% unless the lesson lives in a few
+/// edges (smoothing); never below the golden tolerance of 0.1%, so two pictures that pass as one golden cannot
+/// pass as a difference.</param>
+public sealed record LessonDifference(int Frame, string OtherId, int OtherFrame, string Why, double MinFraction = LessonDifference.DefaultMinFraction)
+{
+    public const double DefaultMinFraction = 0.005;
+}
 
 /// <summary>An intended byte-identical twin of a scene's goldens.</summary>
 /// <param name="OtherId">The scene whose goldens are equal on purpose.</param>

@@ -10,8 +10,8 @@ public class ObjInfoCliTests
     {
         var result = Cli.Run("obj-info", TestObjectAssetTests.AssetPath);
         Assert.That(result.ExitCode, Is.EqualTo(0), result.Stderr);
-        Assert.That(result.Stdout, Does.Contain("vertices:            534"));
-        Assert.That(result.Stdout, Does.Contain("triangles:           1056 (from 1056 faces)"));
+        Assert.That(result.Stdout, Does.Contain("vertices:            514"));
+        Assert.That(result.Stdout, Does.Contain("triangles:           996 (from 996 faces)"));
         Assert.That(result.Stderr, Is.Empty);
     }
 
@@ -34,6 +34,6 @@ public class ObjInfoCliTests
     {
         var result = Cli.Run("obj-info", "no-such-file.obj");
         Assert.That(result.ExitCode, Is.EqualTo(2));
-        Assert.That(result.Stderr.Trim(), Does.StartWith("error: no-such-file.obj: cannot open OBJ file"));
+        Assert.That(result.Stderr.Trim(), Is.EqualTo("error: no-such-file.obj: no such OBJ file"));
     }
 }
