@@ -7,6 +7,15 @@ public static class ShadowScenes
 {
     public static IEnumerable<SceneInfo> All =>
     [
+        new("outline-hack", "1.11.7", "Outlines", "The Borderlands hack", () => new Outlines(OutlineMethod.ScaledHack), [0, 90],
+            "Depth writes off, the head scaled to 1.1, unlit and black, then drawn normally: scaled about the centre, the ears' outline is thick outside and missing where they meet the head.",
+            Keys: "H hack / back-face lines",
+            MustDiffer: [new(90, "outline-right", 90, "the scaled copy is uneven where the back-face lines are even")]),
+        new("outline-right", "1.11.7", "Outlines", "Back faces as thick lines", () => new Outlines(OutlineMethod.BackFaceLines), [0, 90],
+            "The head drawn, then only its back faces (CullFace Front) as 8-pixel black lines with depth test Lequal: an even outline all round, ears and snout included.",
+            Keys: "H hack / back-face lines"),
+        new("outline-silhouette", "1.11.7", "Outlines", "Silhouette edges from the edge list", () => new SilhouetteEdges(), [0, 90],
+            "An edge list with both neighbours of every edge: edges between a triangle facing the eye and one facing away are the silhouette, drawn as black lines as the head turns."),
         new("planar-shadows", "1.11.8", "Planar Shadows", "Projected shadow with the stencil buffer", () => new PlanarShadows(), [0, 60, 150],
             "The shadow matrix (P·L)I − L⊗P flattens the head and the pillar onto the floor, drawn black at 50% only where the floor's stencil is 1 and only once; the light circles.",
             Keys: "S stencil on/off",
@@ -40,6 +49,10 @@ public static class ShadowScenes
         new("planar-reflection-unclipped", "1.11.11", "Reflections", "The mirror without stencil or clip plane", () => new PlanarReflection(useStencil: false, useClipPlane: false), [60],
             "The same mirror without the stencil test and the clip plane: the upside-down head hangs below the slab, and the yellow cube under the mirror is reflected up through it.",
             Keys: "S stencil on/off, C clip plane on/off"),
+        new("cube-map", "1.11.12", "Cube Mapped Reflections", "Dynamic cube map", () => new CubeMapReflections(), [0, 90],
+            "Six 90° views from the ball's centre copied into a cube map every frame (CopyTexSubImage2D), then the ball drawn with ReflectionMap TexGen: it mirrors the coloured cubes on each side as the ring turns."),
+        new("cube-map-sky", "1.11.12", "Cube Mapped Reflections", "Static sky cube map", () => new CubeMapReflections(dynamic: false), [0],
+            "The simpler case: six sky images made once, drawn as a sky box and reflected in the ball with the same ReflectionMap TexGen."),
         new("motion-blur", "1.11.14", "Motion Blur", "The accumulation buffer, 6 frames", () => new MotionBlur(), [0, 20],
             "The scene at the times of the last 6 frames, averaged with GL.Accum(Load/Accum, 1/6) and GL.Accum(Return, 1): the fast ball is a smear along its path, the still head stays sharp.",
             Keys: MotionBlurKeys,
