@@ -120,7 +120,9 @@ public class HostTests
     }
 
     // Goldens already show that renders repeat across processes; this runs every scene twice in-process.
-    const int ShortRun = 20;
+    // Five frames are enough: state a Render leaves behind shows from the second render on, and time or randomness
+    // from outside Update shows in any frame after the first; twenty frames cost four times the renders.
+    const int ShortRun = 5;
 
     static IEnumerable<TestCaseData> Scenes() =>
         GameApplication.SceneCatalog.All.Select(s => new TestCaseData(s.Id).SetName($"{{m}}({s.Id})"));
