@@ -140,7 +140,7 @@ public class HostTests
         int frame = Math.Min(scene.GoldenFrames.Max(), ShortRun);
         // A scene whose lesson is state left behind by the previous Render (EveryFrame) is rendered after every
         // frame by every host, so both renders are; what is left to check for it is determinism.
-        var alone = OffscreenHost.RenderFrame(scene.Create, frame, TestRender.Width, TestRender.Height, scene.Script, everyFrame: scene.EveryFrame);
+        var alone = TestRender.Frame(sceneId, frame); // the render probe tests of this frame read too
         var afterEveryFrame = OffscreenHost.Render(scene.Create, [frame], TestRender.Width, TestRender.Height, scene.Script, everyFrame: true)[0].Image;
         Assert.That(afterEveryFrame.SameAs(alone), Is.True,
             $"{sceneId} frame {frame} rendered alone differs from the same frame after rendering every frame: " +

@@ -16,11 +16,24 @@ public static class TestRender
     /// <summary>The goldens' size: the book's window, and `render`'s default.</summary>
     public const int GoldenWidth = 800, GoldenHeight = 600;
 
+    // A catalogue scene's frame is the same bytes however often it is rendered (the host tests prove it), so each
+    // (scene, frame, size, alpha) is rendered once per run and every test that reads it gets its own copy.
+    static readonly Dictionary<(string, int, int, int, bool), RgbaImage> Rendered = [];
+    static readonly Lock RenderedLock = new();
+
     /// <param name="keepAlpha">Keep the frame buffer's alpha (tests of destination alpha); otherwise opaque, as on screen.</param>
     public static RgbaImage Frame(string sceneId, int frame, int width = Width, int height = Height, bool keepAlpha = false)
     {
-        var scene = SceneCatalog.Find(sceneId);
-        return OffscreenHost.RenderFrame(scene.Create, frame, width, height, scene.Script, keepAlpha, scene.EveryFrame);
+        lock (RenderedLock)
+        {
+            var key = (sceneId, frame, width, height, keepAlpha);
+            if (!Rendered.TryGetValue(key, out var image))
+            {
+                var scene = SceneCatalog.Find(sceneId);
+                Rendered[key] = image = OffscreenHost.RenderFrame(scene.Create, frame, width, height, scene.Script, keepAlpha, scene.EveryFrame);
+            }
+            return new RgbaImage(image.Width, image.Height, (byte[])image.Pixels.Clone());
+        }
     }
 
     public static RgbaImage Frame(Func<Game> create, int frame, int width = Width, int height = Height, InputScript? script = null) =>
