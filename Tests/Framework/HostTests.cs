@@ -119,10 +119,11 @@ public class HostTests
         });
     }
 
-    // Goldens already show that renders repeat across processes; this runs every scene twice in-process.
-    // Five frames are enough: state a Render leaves behind shows from the second render on, and time or randomness
-    // from outside Update shows in any frame after the first; twenty frames cost four times the renders.
-    const int ShortRun = 5;
+    // Goldens already show that renders repeat across processes; this runs every scene twice in-process, to frame 3
+    // whatever its goldens: at frame 0 "alone" and "after every frame" are the same single render and prove nothing
+    // of state left behind. State a Render leaves shows from the second render on, and time or randomness from
+    // outside Update in any frame after the first, so three updates are enough.
+    const int ShortRun = 3;
 
     static IEnumerable<TestCaseData> Scenes() =>
         GameApplication.SceneCatalog.All.Select(s => new TestCaseData(s.Id).SetName($"{{m}}({s.Id})"));
@@ -137,7 +138,7 @@ public class HostTests
     public void RendersTheSameAloneAndAfterEveryFrame(string sceneId)
     {
         var scene = GameApplication.SceneCatalog.Find(sceneId);
-        int frame = Math.Min(scene.GoldenFrames.Max(), ShortRun);
+        const int frame = ShortRun;
         // A scene whose lesson is state left behind by the previous Render (EveryFrame) is rendered after every
         // frame by every host, so both renders are; what is left to check for it is determinism.
         var alone = TestRender.Frame(sceneId, frame); // the render probe tests of this frame read too
