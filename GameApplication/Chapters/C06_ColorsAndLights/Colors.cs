@@ -84,8 +84,8 @@ public sealed class ShadingModels : Game
 /// 1.6.2.1 On Your Own: a big triangle in front of a camera at (0, 0, 30) with a 60° perspective, red at the
 /// right angle (bottom left), green bottom right, blue at the top, behind the grid (z = -5). Smooth by default;
 /// the exercise switches it to flat, which paints the whole triangle blue (its last vertex). The grid is seen
-/// edge-on: with the depth test its lines nearer than the triangle, and the green Y axis, stay in front of it,
-/// as in the book's screenshot.
+/// edge-on: its lines nearer than the triangle, and the green Y axis, stay in front of it, as in the book's
+/// screenshot.
 /// </summary>
 public sealed class ShadingTriangle(ShadingModel shading = ShadingModel.Smooth) : Game
 {
