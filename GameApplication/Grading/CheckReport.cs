@@ -1,3 +1,4 @@
+using GameApplication.Reports;
 using GameFramework;
 using System.Globalization;
 using System.Net;
@@ -17,11 +18,7 @@ public static class CheckReport
     /// <exception cref="UserError">The folder cannot be written.</exception>
     public static string Write(string folder, string title, IReadOnlyList<ExerciseResult> results)
     {
-        var html = new StringBuilder();
-        html.Append("<!doctype html><html lang=en><meta charset=utf-8>")
-            .Append($"<title>{Encode(title)}</title>")
-            .Append("""
-                <style>
+        var html = new HtmlPage(title, """
                 body{font-family:system-ui,sans-serif;margin:1.5em;color:#222;max-width:1320px}
                 table.summary{border-collapse:collapse;margin-bottom:2em}
                 table.summary td,table.summary th{border:1px solid #ccc;padding:.3em .6em;text-align:left;white-space:nowrap}
@@ -34,53 +31,51 @@ public static class CheckReport
                 figure img{width:388px;image-rendering:pixelated;border:1px solid #999}
                 figcaption{font-size:.85em;color:#555}
                 .missing{width:388px;height:291px;display:flex;align-items:center;justify-content:center;background:#eee;border:1px dashed #999;color:#777}
-                </style>
                 """);
         int passed = results.Count(r => r.Passed);
-        html.Append($"<h1>{Encode(title)}</h1><p>{passed} of {results.Count} exercise(s) pass. ")
-            .Append($"A frame passes when at most {(ImageDiff.DefaultMaxFraction * 100).ToString("0.0", CultureInfo.InvariantCulture)}% of its pixels differ by more than {ImageDiff.DefaultChannelTolerance} in a channel; ")
-            .Append("in the diff, magenta marks the pixels that differ, grey is the reference dimmed.</p>");
+        html.Raw($"<h1>{Encode(title)}</h1><p>{passed} of {results.Count} exercise(s) pass. ")
+            .Raw($"A frame passes when at most {(ImageDiff.DefaultMaxFraction * 100).ToString("0.0", CultureInfo.InvariantCulture)}% of its pixels differ by more than {ImageDiff.DefaultChannelTolerance} in a channel; ")
+            .Raw("in the diff, magenta marks the pixels that differ, grey is the reference dimmed.</p>");
 
-        html.Append("<table class=summary><tr><th>exercise</th><th>section</th><th>student</th><th>result</th><th>matching</th><th>worst delta</th><th>reason</th></tr>");
+        html.Raw("<table class=summary><tr><th>exercise</th><th>section</th><th>student</th><th>result</th><th>matching</th><th>worst delta</th><th>reason</th></tr>");
         foreach (var r in results)
         {
             string verdict = r.Passed ? "PASS" : "FAIL";
-            html.Append($"<tr><td><a href=\"#{Encode(r.Exercise.Id)}\">{Encode(r.Exercise.Id)}</a></td>")
-                .Append($"<td>{Encode(r.Exercise.Section)} {Encode(r.Exercise.SectionTitle)}</td><td>{Encode(r.StudentName.Split('.')[^1])}</td>")
-                .Append($"<td class={verdict}>{verdict}</td>")
-                .Append($"<td>{(r.Failure == null ? ExerciseResult.Percent(r.MatchingFraction) : "–")}</td>")
-                .Append($"<td>{(r.Failure == null ? r.WorstDelta.ToString(CultureInfo.InvariantCulture) : "–")}</td>")
-                .Append($"<td class=reason>{Encode(r.Failure ?? r.RubricSummary ?? "")}</td></tr>");
+            html.Raw($"<tr><td><a href=\"#{Encode(r.Exercise.Id)}\">{Encode(r.Exercise.Id)}</a></td>")
+                .Raw($"<td>{Encode(r.Exercise.Section)} {Encode(r.Exercise.SectionTitle)}</td><td>{Encode(r.StudentName.Split('.')[^1])}</td>")
+                .Raw($"<td class={verdict}>{verdict}</td>")
+                .Raw($"<td>{(r.Failure == null ? ExerciseResult.Percent(r.MatchingFraction) : "–")}</td>")
+                .Raw($"<td>{(r.Failure == null ? r.WorstDelta.ToString(CultureInfo.InvariantCulture) : "–")}</td>")
+                .Raw($"<td class=reason>{Encode(r.Failure ?? r.RubricSummary ?? "")}</td></tr>");
         }
-        html.Append("</table>");
+        html.Raw("</table>");
 
         foreach (var r in results)
         {
             var s = r.Exercise;
             string verdict = r.Passed ? "PASS" : "FAIL";
-            html.Append($"<section id=\"{Encode(s.Id)}\"><h2><span class={verdict}>{verdict}</span> {Encode(s.Id)} — {Encode(s.Title)}</h2>")
-                .Append($"<div class=prompt><b>Book {Encode(s.Section)} {Encode(s.SectionTitle)}.</b> {Encode(s.Teaches)}")
-                .Append(s.Keys.Length > 0 ? $"<br><b>Keys:</b> {Encode(s.Keys)}" : "")
-                .Append("</div>")
-                .Append($"<p>Student: <code>{Encode(r.StudentName)}</code>. {(r.Failure != null ? $"<span class=reason>{Encode(r.Failure)}</span>" : Encode(r.Describe()))}</p>");
+            html.Raw($"<section id=\"{Encode(s.Id)}\"><h2><span class={verdict}>{verdict}</span> {Encode(s.Id)} — {Encode(s.Title)}</h2>")
+                .Raw($"<div class=prompt><b>Book {Encode(s.Section)} {Encode(s.SectionTitle)}.</b> {Encode(s.Teaches)}")
+                .Raw(s.Keys.Length > 0 ? $"<br><b>Keys:</b> {Encode(s.Keys)}" : "")
+                .Raw("</div>")
+                .Raw($"<p>Student: <code>{Encode(r.StudentName)}</code>. {(r.Failure != null ? $"<span class=reason>{Encode(r.Failure)}</span>" : Encode(r.Describe()))}</p>");
             if (r.Rubric != null && r.Failure == null)
             {
                 // Judged by its rubric: the items decide, the diff below is for the eye only.
-                html.Append("<p>Judged by a rubric from the student's frames alone (the diff with the reference below is not part of the verdict):</p><ul class=rubric>");
+                html.Raw("<p>Judged by a rubric from the student's frames alone (the diff with the reference below is not part of the verdict):</p><ul class=rubric>");
                 foreach (var item in r.Rubric)
-                    html.Append($"<li><span class={(item.Passed ? "PASS" : "FAIL")}>{(item.Passed ? "PASS" : "FAIL")}</span> <b>{Encode(item.Name)}</b>: {Encode(item.Rule)} — {Encode(item.Detail)}</li>");
-                html.Append("</ul>");
+                    html.Raw($"<li><span class={(item.Passed ? "PASS" : "FAIL")}>{(item.Passed ? "PASS" : "FAIL")}</span> <b>{Encode(item.Name)}</b>: {Encode(item.Rule)} — {Encode(item.Detail)}</li>");
+                html.Raw("</ul>");
             }
             foreach (var f in r.Frames)
             {
-                html.Append($"<h3>frame {f.Frame}{(f.Diff != null ? $": {Encode(f.Diff.Describe())}" : "")}</h3>")
-                    .Append(Figure(folder, s.Id, f.Frame, "student", f.Student, "student"))
-                    .Append(Figure(folder, s.Id, f.Frame, "reference", f.Reference, "reference"))
-                    .Append(Figure(folder, s.Id, f.Frame, "diff", f.Diff?.DiffImage, "diff (magenta = differs)"));
+                html.Raw($"<h3>frame {f.Frame}{(f.Diff != null ? $": {Encode(f.Diff.Describe())}" : "")}</h3>")
+                    .Raw(Figure(folder, s.Id, f.Frame, "student", f.Student, "student"))
+                    .Raw(Figure(folder, s.Id, f.Frame, "reference", f.Reference, "reference"))
+                    .Raw(Figure(folder, s.Id, f.Frame, "diff", f.Diff?.DiffImage, "diff (magenta = differs)"));
             }
-            html.Append("</section>");
+            html.Raw("</section>");
         }
-        html.Append("</html>\n");
 
         string page = Path.Combine(folder, "index.html");
         try
@@ -143,5 +138,5 @@ public static class CheckReport
         return $"<figure><img src=\"{Encode(relative)}\" alt=\"{Encode(kind)} frame {frame}\"><figcaption>{Encode(caption)}</figcaption></figure>";
     }
 
-    static string Encode(string text) => WebUtility.HtmlEncode(text);
+    static string Encode(string text) => HtmlPage.Encode(text);
 }

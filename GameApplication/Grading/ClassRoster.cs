@@ -1,3 +1,4 @@
+using GameApplication.Reports;
 using System.Globalization;
 using System.Net;
 using System.Text;
@@ -95,42 +96,39 @@ public static class ClassRoster
     /// <summary>Writes index.html (the roster) and roster.csv; returns the page's path.</summary>
     public static string Write(string folder, IReadOnlyList<SceneInfo> exercises, IReadOnlyList<StudentRow> rows)
     {
-        static string E(string text) => WebUtility.HtmlEncode(text);
-        var html = new StringBuilder("<!doctype html><html lang=en><meta charset=utf-8><title>Class roster</title>");
-        html.Append("""
-            <style>
+        static string E(string text) => HtmlPage.Encode(text);
+        var html = new HtmlPage("Class roster", """
             body{font-family:system-ui,sans-serif;margin:1.5em;color:#222}
             table{border-collapse:collapse}td,th{border:1px solid #ccc;padding:.25em .5em;text-align:center}
             th.ex{writing-mode:vertical-rl;transform:rotate(180deg);font-weight:normal;font-size:.85em}
             td.PASS{background:#d7f5d7}td.FAIL{background:#f8d3d3}td.student{text-align:left}td.problem{text-align:left;color:#a00}
             a{color:inherit}
-            </style>
             """);
         int complete = rows.Count(r => r.Problem == null && r.Passed == exercises.Count);
-        html.Append($"<h1>Class roster</h1><p class=summary>{rows.Count} students, {exercises.Count} exercises: " +
+        html.Raw($"<h1>Class roster</h1><p class=summary>{rows.Count} students, {exercises.Count} exercises: " +
             $"<span id=complete>{complete}</span> passed every exercise, <span id=checked>{rows.Count(r => r.Problem == null)}</span> could be checked. " +
             "Each cell links to the student's report.</p>");
-        html.Append("<table class=roster><tr><th>student</th><th>passed</th>");
-        foreach (var e in exercises) html.Append($"<th class=ex>{E(e.Id)}</th>");
-        html.Append("</tr>");
+        html.Raw("<table class=roster><tr><th>student</th><th>passed</th>");
+        foreach (var e in exercises) html.Raw($"<th class=ex>{E(e.Id)}</th>");
+        html.Raw("</tr>");
         foreach (var row in rows)
         {
-            html.Append($"<tr class=student-row><td class=student>{(row.Problem == null ? $"<a href=\"{E(Uri.EscapeDataString(row.Student))}/index.html\">{E(row.Student)}</a>" : E(row.Student))}</td>");
-            html.Append($"<td class=passed>{row.Passed}/{exercises.Count}</td>");
+            html.Raw($"<tr class=student-row><td class=student>{(row.Problem == null ? $"<a href=\"{E(Uri.EscapeDataString(row.Student))}/index.html\">{E(row.Student)}</a>" : E(row.Student))}</td>");
+            html.Raw($"<td class=passed>{row.Passed}/{exercises.Count}</td>");
             if (row.Problem != null)
             {
-                html.Append($"<td class=problem colspan={exercises.Count}>{E(row.Problem)}</td></tr>");
+                html.Raw($"<td class=problem colspan={exercises.Count}>{E(row.Problem)}</td></tr>");
                 continue;
             }
             foreach (var e in exercises)
             {
                 var r = row.Results.FirstOrDefault(x => x.Exercise.Id == e.Id);
                 string verdict = r?.Passed == true ? "PASS" : "FAIL";
-                html.Append($"<td class={verdict} title=\"{E(r?.Describe() ?? "not checked")}\"><a href=\"{E(Uri.EscapeDataString(row.Student))}/index.html#{E(e.Id)}\">{verdict}</a></td>");
+                html.Raw($"<td class={verdict} title=\"{E(r?.Describe() ?? "not checked")}\"><a href=\"{E(Uri.EscapeDataString(row.Student))}/index.html#{E(e.Id)}\">{verdict}</a></td>");
             }
-            html.Append("</tr>");
+            html.Raw("</tr>");
         }
-        html.Append("</table></html>\n");
+        html.Raw("</table>");
         string page = Path.Combine(folder, "index.html");
         AtomicFile.WriteAllText(page, html.ToString());
         AtomicFile.WriteAllText(Path.Combine(folder, "roster.csv"), Csv(exercises, rows));
