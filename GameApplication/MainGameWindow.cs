@@ -20,8 +20,8 @@ public sealed class MainGameWindow : GameWindow
     public const int DefaultWidth = 800, DefaultHeight = 600;
 
     /// <summary>Global reference, as in the book.</summary>
-    public static MainGameWindow? Window;
-    public static bool IsFullscreen;
+    public static MainGameWindow? Window { get; private set; }
+    public static bool IsFullscreen { get; private set; }
 
     /// <summary>
     /// The window's own keys. None is a key a catalogue scene reads (Space, letters, arrows belong to scenes;

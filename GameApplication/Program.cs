@@ -87,9 +87,9 @@ public static class Program
         root.Subcommands.Add(Grading.CheckWorker.Build());
         root.Subcommands.Add(Cli.GalleryCommand.Build());
         root.Subcommands.Add(Cli.DocsCommand.Build());
-        root.Subcommands.Add(Cli.ObjInfoCommand.Create());
-        root.Subcommands.Add(Cli.ViewCommand.Create());
-        root.Subcommands.Add(Cli.BenchCommand.Create());
+        root.Subcommands.Add(Cli.ObjInfoCommand.Build());
+        root.Subcommands.Add(Cli.ViewCommand.Build());
+        root.Subcommands.Add(Cli.BenchCommand.Build());
         return root;
     }
 

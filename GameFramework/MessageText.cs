@@ -1,3 +1,4 @@
+using System.Globalization;
 using System.Text;
 
 namespace GameFramework;
@@ -16,7 +17,7 @@ public static class MessageText
         {
             if (line.Length >= maxLength) { line.Append('…'); break; }
             if (c is '\n' or '\r' or '\t') { if (line.Length > 0 && line[^1] != ' ') line.Append(' '); }
-            else if (char.IsControl(c) || c is '\u2028' or '\u2029') line.Append($"\\x{(int)c:x2}");
+            else if (char.IsControl(c) || c is '\u2028' or '\u2029') line.Append(CultureInfo.InvariantCulture, $"\\x{(int)c:x2}");
             else line.Append(c);
         }
         return line.ToString();

@@ -1,5 +1,7 @@
 using Tests.Support;
 
+namespace Tests;
+
 /// <summary>Once per run: an empty failure folder, so its pictures and index.html speak of this run only.</summary>
 [SetUpFixture]
 public class RunSetup

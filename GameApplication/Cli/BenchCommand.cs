@@ -38,7 +38,7 @@ public static class BenchCommand
     public const int MinTriangles = 2, MaxTriangles = 20_000_000;
     public const double MinSeconds = 0.001, MaxSeconds = 60;
 
-    public static Command Create()
+    public static Command Build()
     {
         var triangles = OptionValues.Ints("--triangles", "Mesh sizes in triangles (repeatable)", MinTriangles, MaxTriangles);
         triangles.DefaultValueFactory = _ => DefaultTriangles;
@@ -227,6 +227,7 @@ public sealed class BenchMesh
 /// </summary>
 public sealed class BenchDrawer : IDisposable
 {
+    static readonly float[] LightDirection = [0.3f, 0.5f, 1.0f, 0.0f];
     readonly BenchMesh mesh;
     readonly int width, height;
     int vertexBuffer = -1, indexBuffer = -1;
@@ -260,7 +261,7 @@ public sealed class BenchDrawer : IDisposable
         GL.CullFace(Pass == BenchCommand.VertexPath.Cull ? CullFaceMode.FrontAndBack : CullFaceMode.Back);
         GL.Enable(EnableCap.Lighting);
         GL.Enable(EnableCap.Light0);
-        GL.Light(LightName.Light0, LightParameter.Position, new float[] { 0.3f, 0.5f, 1.0f, 0.0f });
+        GL.Light(LightName.Light0, LightParameter.Position, LightDirection);
         GL.ClearColor(0.37f, 0.62f, 0.63f, 1);
         GL.Clear(ClearBufferMask.ColorBufferBit | ClearBufferMask.DepthBufferBit);
         switch (Method)

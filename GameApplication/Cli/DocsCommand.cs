@@ -53,16 +53,16 @@ public static partial class DocsCommand
             bool inCode = false;
             for (int i = 0; i < lines.Length; i++)
             {
-                if (lines[i].TrimStart().StartsWith("```")) inCode = !inCode;
+                if (lines[i].TrimStart().StartsWith("```", StringComparison.Ordinal)) inCode = !inCode;
                 if (inCode) continue;
                 foreach (Match m in LinkPattern().Matches(lines[i]))
                 {
                     string target = m.Groups[1].Success ? m.Groups[1].Value : m.Groups[2].Value;
-                    if (target.StartsWith('#') || target.Contains("://") || target.StartsWith("mailto:")) continue;
+                    if (target.StartsWith('#') || target.Contains("://") || target.StartsWith("mailto:", StringComparison.Ordinal)) continue;
                     string path = Uri.UnescapeDataString(target.Split('#')[0]);
                     string full = Path.GetFullPath(Path.Combine(Path.GetDirectoryName(Path.GetFullPath(file))!, path));
                     targets.Add(full);
-                    bool isPicture = m.Value.StartsWith('!') || m.Value.StartsWith("<img");
+                    bool isPicture = m.Value.StartsWith('!') || m.Value.StartsWith("<img", StringComparison.Ordinal);
                     if (isPicture) pictures++;
                     if (!File.Exists(full) && !Directory.Exists(full))
                         problems.Add($"{Path.GetRelativePath(root, file)}:{i + 1}: {(isPicture ? "picture" : "link")} {target} does not exist");

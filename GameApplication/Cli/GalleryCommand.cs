@@ -1,3 +1,4 @@
+using System.Globalization;
 using System.CommandLine;
 using System.Text;
 using GameFramework;
@@ -124,12 +125,12 @@ public static class GalleryCommand
         var s = card.Scene;
         var html = new StringBuilder($"<div class=card id=\"{Encode(s.Id)}\">");
         if (card.Failure == null)
-            html.Append($"<a href=\"{Encode(s.Id)}/frame-{card.Frames[0]}.png\"><img class=thumb src=\"{Encode(s.Id)}/frame-{card.Frames[0]}.png\" alt=\"{Encode(s.Title)}\"></a>");
+            html.Append(CultureInfo.InvariantCulture, $"<a href=\"{Encode(s.Id)}/frame-{card.Frames[0]}.png\"><img class=thumb src=\"{Encode(s.Id)}/frame-{card.Frames[0]}.png\" alt=\"{Encode(s.Title)}\"></a>");
         else
-            html.Append($"<p class=failed>render failed: {Encode(card.Failure)}</p>");
-        html.Append($"<div><code>{Encode(s.Id)}</code>{(s.IsExercise ? " <span class=exercise>exercise</span>" : "")}</div>")
-            .Append($"<div><b>{Encode(s.Title)}</b></div><div>{Encode(s.Teaches)}</div>");
-        if (s.Keys.Length > 0) html.Append($"<div class=keys><b>Keys:</b> {Encode(s.Keys)}</div>");
+            html.Append(CultureInfo.InvariantCulture, $"<p class=failed>render failed: {Encode(card.Failure)}</p>");
+        html.Append(CultureInfo.InvariantCulture, $"<div><code>{Encode(s.Id)}</code>{(s.IsExercise ? " <span class=exercise>exercise</span>" : "")}</div>")
+            .Append(CultureInfo.InvariantCulture, $"<div><b>{Encode(s.Title)}</b></div><div>{Encode(s.Teaches)}</div>");
+        if (s.Keys.Length > 0) html.Append(CultureInfo.InvariantCulture, $"<div class=keys><b>Keys:</b> {Encode(s.Keys)}</div>");
         if (card.Frames.Count > 1 && card.Failure == null)
         {
             html.Append("<div class=strip>");
@@ -137,7 +138,7 @@ public static class GalleryCommand
                 html.Append(HtmlPage.Figure($"{s.Id}/frame-{frame}.png", $"frame {frame}", $"frame {frame}"));
             html.Append("</div>");
         }
-        if (File.Exists(docsPage)) html.Append($"<div><a href=\"{Encode(HtmlPage.Link(outDir, docsPage))}\">docs: {Encode(Path.GetFileName(docsPage))}</a></div>");
+        if (File.Exists(docsPage)) html.Append(CultureInfo.InvariantCulture, $"<div><a href=\"{Encode(HtmlPage.Link(outDir, docsPage))}\">docs: {Encode(Path.GetFileName(docsPage))}</a></div>");
         return html.Append("</div>").ToString();
     }
 

@@ -6,7 +6,7 @@ namespace GameApplication.Cli;
 /// <summary>`obj-info FILE`: what the OBJ loader of book section 1.10 makes of a file, without any GL.</summary>
 public static class ObjInfoCommand
 {
-    public static Command Create()
+    public static Command Build()
     {
         var file = new Argument<string>("file") { Description = "The Wavefront OBJ file to read." };
         var command = new Command("obj-info", "Print the vertex and triangle counts of an OBJ file (a broken file: the error, exit code 2).") { file };

@@ -1,3 +1,4 @@
+using System.Globalization;
 namespace GameApplication.Cli;
 
 /// <summary>
@@ -61,8 +62,8 @@ public sealed class Progress : IDisposable
     {
         int filled = total == 0 ? BarWidth : done * BarWidth / total;
         string bar = new string('#', filled) + new string('.', BarWidth - filled);
-        string width = total.ToString();
-        return $"{task} [{bar}] {done.ToString().PadLeft(width.Length)}/{width}" + (current.Length > 0 ? $" {current}" : "");
+        string width = total.ToString(CultureInfo.InvariantCulture);
+        return $"{task} [{bar}] {done.ToString(CultureInfo.InvariantCulture).PadLeft(width.Length)}/{width}" + (current.Length > 0 ? $" {current}" : "");
     }
 
     void Draw()

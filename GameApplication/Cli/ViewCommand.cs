@@ -12,7 +12,7 @@ namespace GameApplication.Cli;
 /// </summary>
 public static class ViewCommand
 {
-    public static Command Create()
+    public static Command Build()
     {
         var file = new Argument<string>("file") { Description = "The Wavefront OBJ file to show." };
         var output = new Option<string?>("--out") { Description = "Render offscreen to this PNG instead of opening the window." };

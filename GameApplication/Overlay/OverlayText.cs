@@ -163,7 +163,7 @@ public sealed class OverlayText : IDisposable
         GL.ShadeModel(ShadingModel.Flat);
     }
 
-    void EndPass()
+    static void EndPass()
     {
         GL.MatrixMode(MatrixMode.Modelview);
         GL.PopMatrix();

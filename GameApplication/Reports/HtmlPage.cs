@@ -1,3 +1,4 @@
+using System.Globalization;
 using System.Net;
 using System.Text;
 
@@ -41,7 +42,7 @@ public sealed class HtmlPage
 
     public HtmlPage Heading(int level, string text, string? id = null)
     {
-        html.Append($"<h{level}{(id == null ? "" : $" id=\"{Encode(id)}\"")}>{Encode(text)}</h{level}>");
+        html.Append(CultureInfo.InvariantCulture, $"<h{level}{(id == null ? "" : $" id=\"{Encode(id)}\"")}>{Encode(text)}</h{level}>");
         return this;
     }
 

@@ -38,7 +38,7 @@ public class TwinTests
     [Test]
     public void EveryCustomSceneHasATwin()
     {
-        var customs = SceneCatalog.All.Where(s => s.Id.EndsWith("-custom")).Select(s => s.Id).ToList();
+        var customs = SceneCatalog.All.Where(s => s.Id.EndsWith("-custom", StringComparison.Ordinal)).Select(s => s.Id).ToList();
         Assert.That(customs, Is.EquivalentTo(Twins.Keys));
         var ids = SceneCatalog.All.Select(s => s.Id).ToHashSet();
         Assert.That(Twins.Values.Where(id => !ids.Contains(id)), Is.Empty, "twins that are not in the catalogue");

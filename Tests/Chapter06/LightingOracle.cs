@@ -27,7 +27,7 @@ public sealed record OracleMaterial
     public V3 Diffuse { get; init; } = new(0.8, 0.8, 0.8);
     public V3 Specular { get; init; } = new(0, 0, 0);
     public V3 Emission { get; init; } = new(0, 0, 0);
-    public double Shininess { get; init; } = 0;
+    public double Shininess { get; init; }
     public static readonly OracleMaterial Default = new();
 }
 
@@ -40,18 +40,18 @@ public sealed record OracleLight
     public V3 Diffuse { get; init; } = new(0, 0, 0);
     public V3 Specular { get; init; } = new(0, 0, 0);
     public V3 SpotDirection { get; init; } = new(0, 0, -1);
-    public double SpotExponent { get; init; } = 0;
+    public double SpotExponent { get; init; }
     public double SpotCutoff { get; init; } = 180;
     public double Constant { get; init; } = 1;
-    public double Linear { get; init; } = 0;
-    public double Quadratic { get; init; } = 0;
+    public double Linear { get; init; }
+    public double Quadratic { get; init; }
 }
 
 /// <summary>The lighting model (section 1.6.9, the GL 2.1 specification's equation 2.1).</summary>
 public sealed record LightModel
 {
     public V3 GlobalAmbient { get; init; } = new(0.2, 0.2, 0.2);
-    public bool LocalViewer { get; init; } = false;
+    public bool LocalViewer { get; init; }
 }
 
 /// <summary>

@@ -1,3 +1,4 @@
+using System.Globalization;
 using GameApplication.Cli;
 using GameFramework.Imaging;
 using Tests.Support;
@@ -45,7 +46,7 @@ public class BenchTests
         var result = Cli.Run("bench", "--triangles", "200", "--triangles", "2000", "--seconds", "0.005", "--rounds", "2",
             "--size", "32x32", "--chart", chart);
         Assert.That(result.ExitCode, Is.EqualTo(0), result.Stderr);
-        var rows = result.Stdout.Split('\n').Where(l => l.StartsWith("| ")).ToList();
+        var rows = result.Stdout.Split('\n').Where(l => l.StartsWith("| ", StringComparison.Ordinal)).ToList();
         const string Cell = @"[0-9.]+ ±[0-9]+%";
         Assert.Multiple(() =>
         {
@@ -55,7 +56,7 @@ public class BenchTests
             Assert.That(rows[3], Does.StartWith("| 2,000 | full frame | "));
             Assert.That(rows[4], Does.StartWith("| 2,000 | vertex path (culled) | "));
             Assert.That(rows, Has.Some.EqualTo("| 2,000 | vertex path (culled) | VBO | 6,000 | " +
-                $"{BenchCommand.CountOnce(BenchMesh.Create(2_000), BenchCommand.Method.Vbo, 32, 32).VertexShaderInvocations:N0} | 2,000 | 0 |"));
+                $"{BenchCommand.CountOnce(BenchMesh.Create(2_000), BenchCommand.Method.Vbo, 32, 32).VertexShaderInvocations.ToString("N0", CultureInfo.InvariantCulture)} | 2,000 | 0 |"));
         });
         var reversed = Cli.Run("bench", "--triangles", "200", "--seconds", "0.005", "--rounds", "2", "--size", "32x32", "--reverse");
         Assert.That(reversed.ExitCode, Is.EqualTo(0), reversed.Stderr);

@@ -1,3 +1,4 @@
+using System.Globalization;
 using GameFramework.Imaging;
 using Tests.Support;
 
@@ -18,7 +19,7 @@ public class WindowTests
         if (string.IsNullOrEmpty(Environment.GetEnvironmentVariable("DISPLAY")))
             Assert.Ignore("no X display (DISPLAY is not set): the window test runs under Xvfb, as .ci/run does");
         string shot = Path.Combine(TestContext.CurrentContext.WorkDirectory, $"window-{sceneId}.png");
-        var result = Cli.Run("window", sceneId, "--frames", frames.ToString(), "--screenshot", shot);
+        var result = Cli.Run("window", sceneId, "--frames", frames.ToString(CultureInfo.InvariantCulture), "--screenshot", shot);
         Assert.That(result.ExitCode, Is.Zero, result.Stderr);
         var window = Png.Read(shot);
         Assert.That((window.Width, window.Height), Is.EqualTo((800, 600)), "the book's 800x600 client area");

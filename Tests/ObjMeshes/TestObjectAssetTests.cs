@@ -1,3 +1,4 @@
+using System.Globalization;
 using GameFramework;
 
 namespace Tests.ObjMeshes;
@@ -15,7 +16,7 @@ public class TestObjectAssetTests
     [Test]
     public void Every_face_is_a_v_vn_triangle()
     {
-        var faces = File.ReadLines(AssetPath).Where(l => l.StartsWith("f ")).ToList();
+        var faces = File.ReadLines(AssetPath).Where(l => l.StartsWith("f ", StringComparison.Ordinal)).ToList();
         Assert.That(faces, Has.Count.InRange(900, 1100));
         Assert.That(faces.All(f => f.Split(' ').Length == 4 && f.Split(' ').Skip(1).All(c => c.Contains("//"))), Is.True);
         var mesh = ObjLoader.Load(AssetPath);
@@ -27,9 +28,9 @@ public class TestObjectAssetTests
     [Test]
     public void Closed_and_wound_outward()
     {
-        var positions = File.ReadLines(AssetPath).Where(l => l.StartsWith("v ")).Select(l => l.Split(' ')[1..].Select(float.Parse).ToArray()).ToList();
-        var faces = File.ReadLines(AssetPath).Where(l => l.StartsWith("f "))
-            .Select(l => l.Split(' ')[1..].Select(c => int.Parse(c.Split("//")[0]) - 1).ToArray()).ToList();
+        var positions = File.ReadLines(AssetPath).Where(l => l.StartsWith("v ", StringComparison.Ordinal)).Select(l => l.Split(' ')[1..].Select(c => float.Parse(c, CultureInfo.InvariantCulture)).ToArray()).ToList();
+        var faces = File.ReadLines(AssetPath).Where(l => l.StartsWith("f ", StringComparison.Ordinal))
+            .Select(l => l.Split(' ')[1..].Select(c => int.Parse(c.Split("//")[0], CultureInfo.InvariantCulture) - 1).ToArray()).ToList();
         // Every directed edge appears once and its reverse once: closed, and consistently wound.
         var edges = new HashSet<(int, int)>();
         foreach (var f in faces)
@@ -80,7 +81,7 @@ public class TestObjectAssetTests
     [Test]
     public void Has_a_face_eyes_brow_nose_and_ears()
     {
-        var v = File.ReadLines(AssetPath).Where(l => l.StartsWith("v ")).Select(l => l.Split(' ')[1..].Select(c => float.Parse(c, System.Globalization.CultureInfo.InvariantCulture)).ToArray()).ToList();
+        var v = File.ReadLines(AssetPath).Where(l => l.StartsWith("v ", StringComparison.Ordinal)).Select(l => l.Split(' ')[1..].Select(c => float.Parse(c, System.Globalization.CultureInfo.InvariantCulture)).ToArray()).ToList();
         // The skull alone (0.85 x 0.95 x 0.80) reaches z = 0.72 at the eyes and 0.70 at the brow: the features stand out of it.
         foreach (float side in new[] { -1f, 1f })
         {

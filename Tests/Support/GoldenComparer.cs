@@ -1,3 +1,4 @@
+using System.Globalization;
 using System.Reflection;
 using GameApplication.Reports;
 using GameFramework.Imaging;
@@ -33,7 +34,7 @@ public static class GoldenComparer
         {
             string written = Write(failureRoot, name, "actual", actual);
             TestContext.AddTestAttachment(written, "actual render");
-            Assert.Fail($"no golden {goldenPath} for {sceneId} frame {frame}. Look at {written}; if it shows what the section teaches, bless it with: {string.Format(BlessCommand, sceneId)}");
+            Assert.Fail($"no golden {goldenPath} for {sceneId} frame {frame}. Look at {written}; if it shows what the section teaches, bless it with: {string.Format(CultureInfo.InvariantCulture, BlessCommand, sceneId)}");
         }
         var expected = Png.Read(goldenPath);
         var result = ImageDiff.Compare(expected, actual, channelTolerance);
@@ -44,9 +45,9 @@ public static class GoldenComparer
         string diffPath = result.DiffImage != null ? Write(failureRoot, name, "diff", result.DiffImage) : expectedPath;
         foreach (var (path, what) in new[] { (actualPath, "actual"), (expectedPath, "expected"), (diffPath, "diff") })
             TestContext.AddTestAttachment(path, what);
-        string message = $"{sceneId} frame {frame} differs from its golden: {result.Describe()} (allowed: channel delta {channelTolerance}, fraction {maxFraction:P3})";
+        string message = string.Create(CultureInfo.InvariantCulture, $"{sceneId} frame {frame} differs from its golden: {result.Describe()} (allowed: channel delta {channelTolerance}, fraction {maxFraction:P3})");
         string page = AddToReport(failureRoot, name, message, actualPath, expectedPath, diffPath);
-        Assert.Fail($"{message}. Side by side: {page}. If the change is intended, look at the new render and re-bless: {string.Format(BlessCommand, sceneId)}");
+        Assert.Fail($"{message}. Side by side: {page}. If the change is intended, look at the new render and re-bless: {string.Format(CultureInfo.InvariantCulture, BlessCommand, sceneId)}");
     }
 
     static string Write(string root, string name, string kind, RgbaImage image)

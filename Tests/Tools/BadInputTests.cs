@@ -214,7 +214,7 @@ public class BadInputTests
     {
         get
         {
-            string ignored = File.ReadLines("/proc/self/status").First(l => l.StartsWith("SigIgn:"))[7..].Trim();
+            string ignored = File.ReadLines("/proc/self/status").First(l => l.StartsWith("SigIgn:", StringComparison.Ordinal))[7..].Trim();
             bool sigintIgnored = (Convert.ToUInt64(ignored, 16) & (1UL << (SIGINT - 1))) != 0;
             return sigintIgnored ? (SIGTERM, 143, "terminated\n") : (SIGINT, 130, "interrupted\n");
         }
@@ -242,7 +242,7 @@ public class BadInputTests
         if (process.HasExited) Assert.Fail($"`{string.Join(' ', args)}` ended before it could be interrupted: {stderr.Result}");
         int[] children = Children(process.Id);
         var clock = Stopwatch.StartNew();
-        Kill(process.Id, CtrlC.Signal);
+        Assert.That(Kill(process.Id, CtrlC.Signal), Is.Zero, "kill(2) sends the signal");
         if (!process.WaitForExit(30_000))
         {
             process.Kill(entireProcessTree: true);

@@ -1,3 +1,4 @@
+using System.Globalization;
 using System.Text.RegularExpressions;
 using GameApplication;
 using GameApplication.Cli;
@@ -82,7 +83,7 @@ public class BrowserPageTests
         int cards = await WithPage(Path.Combine(outDir, "index.html"), "gallery", async page =>
         {
             string summary = await page.InnerTextAsync("body > p");
-            int claimed = int.Parse(Regex.Match(summary, @"^(\d+) scenes").Groups[1].Value);
+            int claimed = int.Parse(Regex.Match(summary, @"^(\d+) scenes").Groups[1].Value, CultureInfo.InvariantCulture);
             int shown = await page.Locator("div.card").CountAsync();
             Assert.That(shown, Is.EqualTo(claimed), "the summary's count of scenes = the cards");
             return shown;
@@ -108,7 +109,7 @@ public class BrowserPageTests
         await WithPage(Path.Combine(outDir, "index.html"), "roster", async page =>
         {
             int rows = await page.Locator("tr.student-row").CountAsync();
-            int complete = int.Parse(await page.InnerTextAsync("#complete"));
+            int complete = int.Parse(await page.InnerTextAsync("#complete"), CultureInfo.InvariantCulture);
             int allPass = await page.EvaluateAsync<int>("() => [...document.querySelectorAll('tr.student-row')].filter(r => r.querySelectorAll('td.FAIL, td.problem').length === 0).length");
             Assert.That(rows, Is.EqualTo(2), "one row per student");
             Assert.That(complete, Is.EqualTo(allPass), "the summary's 'passed every exercise' = rows with no FAIL");
@@ -124,8 +125,8 @@ public class BrowserPageTests
             var m = Regex.Match(summary, @"^(\d+) of (\d+) exercise");
             int rows = await page.Locator("table.summary tr:has(td)").CountAsync();
             int passRows = await page.Locator("table.summary td.PASS").CountAsync();
-            Assert.That(int.Parse(m.Groups[2].Value), Is.EqualTo(rows), "the summary's count of exercises = the table's rows");
-            Assert.That(int.Parse(m.Groups[1].Value), Is.EqualTo(passRows), "the summary's passes = the PASS rows");
+            Assert.That(int.Parse(m.Groups[2].Value, CultureInfo.InvariantCulture), Is.EqualTo(rows), "the summary's count of exercises = the table's rows");
+            Assert.That(int.Parse(m.Groups[1].Value, CultureInfo.InvariantCulture), Is.EqualTo(passRows), "the summary's passes = the PASS rows");
             return 0;
         });
     }

@@ -20,7 +20,7 @@ public class CheckAllCliTests
     }
 
     static string[] ResultLines(string stdout) =>
-        stdout.Split('\n').Select(l => l.TrimEnd('\r')).Where(l => l.StartsWith("PASS") || l.StartsWith("FAIL")).ToArray();
+        stdout.Split('\n').Select(l => l.TrimEnd('\r')).Where(l => l.StartsWith("PASS", StringComparison.Ordinal) || l.StartsWith("FAIL", StringComparison.Ordinal)).ToArray();
 
     static (int ExitCode, string Stdout, string Stderr) Check(params string[] args)
     {

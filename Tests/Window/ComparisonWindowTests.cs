@@ -1,3 +1,4 @@
+using System.Globalization;
 using GameApplication;
 using GameFramework;
 using GameFramework.Exercises;
@@ -21,7 +22,7 @@ public class ComparisonWindowTests
         if (string.IsNullOrEmpty(Environment.GetEnvironmentVariable("DISPLAY")))
             Assert.Ignore("no X display (DISPLAY is not set): the window test runs under Xvfb, as .ci/run does");
         string shot = Path.Combine(TestContext.CurrentContext.WorkDirectory, $"compare-{exercise}-{view}.png");
-        var result = Cli.Run(["window", exercise, .. student, "--frames", Frame.ToString(), "--view", view, "--screenshot", shot]);
+        var result = Cli.Run(["window", exercise, .. student, "--frames", Frame.ToString(CultureInfo.InvariantCulture), "--view", view, "--screenshot", shot]);
         Assert.That(result.ExitCode, Is.Zero, result.Stdout + result.Stderr);
         TestContext.AddTestAttachment(shot, $"{exercise}, {view} view");
         return Png.Read(shot);

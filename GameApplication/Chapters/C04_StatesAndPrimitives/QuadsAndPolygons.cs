@@ -51,7 +51,7 @@ public sealed class QuadsAndPolygons(PrimitiveType type) : Game
                 }
                 break;
             default:
-                throw new ArgumentOutOfRangeException(nameof(type), type, "this scene draws Quads, QuadStrip or Polygon");
+                throw new InvalidOperationException($"{type}: this scene draws Quads, QuadStrip or Polygon");
         }
         GL.End();
     }
