@@ -287,12 +287,17 @@ public class BadInputTests
             Assert.That(stderr, Is.EqualTo(CtrlC.Line));
             Assert.That(children, Is.Not.Empty, "the student's process was running");
         });
-        Thread.Sleep(1000);
-        foreach (var child in children)
+        // The kill is asynchronous: give the children up to 10 s to be reaped, then every one must be gone.
+        static string State(int child)
         {
             string stat = $"/proc/{child}/stat";
-            string state = File.Exists(stat) ? File.ReadAllText(stat).Split(") ")[^1].Split(' ')[0] : "gone";
-            Assert.That(state, Is.AnyOf("gone", "Z", "X"), $"the student's process {child} is not left running");
+            try { return File.Exists(stat) ? File.ReadAllText(stat).Split(") ")[^1].Split(' ')[0] : "gone"; }
+            catch (IOException) { return "gone"; }
         }
+        var deadline = Stopwatch.StartNew();
+        while (children.Any(c => State(c) is not ("gone" or "Z" or "X")) && deadline.Elapsed < TimeSpan.FromSeconds(10))
+            Thread.Sleep(50);
+        foreach (var child in children)
+            Assert.That(State(child), Is.AnyOf("gone", "Z", "X"), $"the student's process {child} is not left running");
     }
 }
