@@ -44,7 +44,7 @@ public static class BenchCommand
         triangles.DefaultValueFactory = _ => DefaultTriangles;
         var seconds = OptionValues.Seconds("--seconds", "Time of one sample (one cell in one round)", MinSeconds, MaxSeconds, 0.25);
         var rounds = OptionValues.Int("--rounds", "Interleaved rounds after the warm-up; each cell is the median over them", 1, 100, 7);
-        var size = new Option<string>("--size") { Description = "Offscreen image size WxH.", DefaultValueFactory = _ => Program.DefaultSize };
+        var size = new Option<string>("--size") { Description = "Offscreen image size WxH.", DefaultValueFactory = _ => OptionValues.DefaultSize };
         var vertexPath = new Option<VertexPath[]>("--vertex-path")
         {
             Description = "How the vertex-path column takes rasterisation out: Cull (CullFace FrontAndBack) or Viewport (1x1); repeat for both, None for the full frame only.",
@@ -55,7 +55,8 @@ public static class BenchCommand
         var command = new Command("bench", "Frames per second of immediate mode, vertex arrays and VBOs on generated meshes (offscreen), full frame and vertex path, as a table.")
             { triangles, seconds, rounds, size, vertexPath, reverse, chart };
         command.SetAction(r => Run(r.GetValue(triangles) ?? DefaultTriangles, r.GetValue(seconds), r.GetValue(rounds),
-            Program.ParseSize(r.GetValue(size)!), r.GetValue(vertexPath) ?? [VertexPath.Cull], r.GetValue(reverse), r.GetValue(chart)));
+            OptionValues.Size(r.GetValue(size)!), r.GetValue(vertexPath) ?? [VertexPath.Cull], r.GetValue(reverse), r.GetValue(chart),
+            r.InvocationConfiguration.Output, r.InvocationConfiguration.Error));
         return command;
     }
 
@@ -67,7 +68,8 @@ public static class BenchCommand
     }
 
     /// <exception cref="UserError">The chart is not named *.png.</exception>
-    static int Run(int[] triangles, double seconds, int rounds, (int Width, int Height) size, VertexPath[] vertexPaths, bool reverse, string? chart)
+    static int Run(int[] triangles, double seconds, int rounds, (int Width, int Height) size, VertexPath[] vertexPaths, bool reverse, string? chart,
+        TextWriter stdout, TextWriter stderr)
     {
         if (triangles.Length == 0) triangles = DefaultTriangles;
         if (chart != null && !chart.EndsWith(".png", StringComparison.OrdinalIgnoreCase)) throw new UserError($"--chart {chart}: the chart is written as PNG, name it *.png");
@@ -81,13 +83,13 @@ public static class BenchCommand
         using (var context = new OffscreenContext(size.Width, size.Height))
         {
             renderer = GL.GetString(StringName.Renderer);
-            Console.WriteLine($"Renderer: {renderer}; {size.Width}x{size.Height}; {Environment.ProcessorCount} CPUs; LP_NUM_THREADS={Environment.GetEnvironmentVariable("LP_NUM_THREADS") ?? "(default)"}");
-            Console.WriteLine($"Per mesh: warm-up rounds until no cell's rate moves more than {measurer.StableWithin:P0} (at most {measurer.MaxWarmupRounds}), " +
+            stdout.WriteLine($"Renderer: {renderer}; {size.Width}x{size.Height}; {Environment.ProcessorCount} CPUs; LP_NUM_THREADS={Environment.GetEnvironmentVariable("LP_NUM_THREADS") ?? "(default)"}");
+            stdout.WriteLine($"Per mesh: warm-up rounds until no cell's rate moves more than {measurer.StableWithin:P0} (at most {measurer.MaxWarmupRounds}), " +
                 $"then {rounds} interleaved rounds of {seconds.ToString(CultureInfo.InvariantCulture)} s per cell, methods {(reverse ? "in reverse order" : "in table order")}.");
-            Console.WriteLine("Each cell: median fps over the rounds ± half their range. Ratios: median over the rounds of the ratio within a round.");
-            Console.WriteLine();
-            Console.WriteLine("| triangles | frame | immediate mode | vertex arrays | VBO | arrays/immediate | VBO/immediate |");
-            Console.WriteLine("|---:|---|---:|---:|---:|---:|---:|");
+            stdout.WriteLine("Each cell: median fps over the rounds ± half their range. Ratios: median over the rounds of the ratio within a round.");
+            stdout.WriteLine();
+            stdout.WriteLine("| triangles | frame | immediate mode | vertex arrays | VBO | arrays/immediate | VBO/immediate |");
+            stdout.WriteLine("|---:|---|---:|---:|---:|---:|---:|");
             foreach (var t in triangles)
             {
                 var mesh = BenchMesh.Create(t);
@@ -104,12 +106,12 @@ public static class BenchCommand
                         var cells = Enum.GetValues<Method>().Select(m => results[drawers.FindIndex(d => d.Method == m && d.Pass == frame)]).ToArray();
                         var row = new Row(mesh.TriangleCount, frame, cells);
                         rows.Add(row);
-                        Console.WriteLine($"| {mesh.TriangleCount.ToString("N0", CultureInfo.InvariantCulture)} | {FrameName(frame)} | " +
+                        stdout.WriteLine($"| {mesh.TriangleCount.ToString("N0", CultureInfo.InvariantCulture)} | {FrameName(frame)} | " +
                             $"{string.Join(" | ", cells.Select(Format))} | {Ratio(row.ArraysOverImmediate)} | {Ratio(row.VboOverImmediate)} |");
                     }
                     // How much the warm-up mattered: a cell's first (cold) rate against its final median.
                     var cold = results.Select(r => r.FirstRate / r.Median).ToArray();
-                    Console.Error.WriteLine($"bench: {mesh.TriangleCount} triangles: {warmup}; first warm-up round at " +
+                    stderr.WriteLine($"bench: {mesh.TriangleCount} triangles: {warmup}; first warm-up round at " +
                         $"{cold.Min().ToString("P0", CultureInfo.InvariantCulture)}..{cold.Max().ToString("P0", CultureInfo.InvariantCulture)} of the final medians");
                 }
                 finally
@@ -118,20 +120,20 @@ public static class BenchCommand
                 }
             }
         }
-        Console.WriteLine();
-        Console.WriteLine("Pipeline statistics of one frame (GL_ARB_pipeline_statistics_query): what each kind of frame still does.");
-        Console.WriteLine();
-        Console.WriteLine("| triangles | frame | method | vertices sent | vertices transformed | primitives clipped | fragments shaded |");
-        Console.WriteLine("|---:|---|---|---:|---:|---:|---:|");
+        stdout.WriteLine();
+        stdout.WriteLine("Pipeline statistics of one frame (GL_ARB_pipeline_statistics_query): what each kind of frame still does.");
+        stdout.WriteLine();
+        stdout.WriteLine("| triangles | frame | method | vertices sent | vertices transformed | primitives clipped | fragments shaded |");
+        stdout.WriteLine("|---:|---|---|---:|---:|---:|---:|");
         foreach (var (t, frame, method, c) in statistics.OrderBy(s => s.Triangles).ThenBy(s => s.Frame).ThenBy(s => s.Method))
-            Console.WriteLine($"| {t.ToString("N0", CultureInfo.InvariantCulture)} | {FrameName(frame)} | {MethodNames[(int)method]} | " +
+            stdout.WriteLine($"| {t.ToString("N0", CultureInfo.InvariantCulture)} | {FrameName(frame)} | {MethodNames[(int)method]} | " +
                 string.Join(" | ", new[] { c.VerticesSubmitted, c.VertexShaderInvocations, c.ClippingInputPrimitives, c.FragmentShaderInvocations }
                     .Select(n => n.ToString("N0", CultureInfo.InvariantCulture))) + " |");
         if (chart != null)
         {
             BenchChart.Write(chart, rows, $"{renderer}, {size.Width}x{size.Height}");
-            Console.WriteLine();
-            Console.WriteLine($"Chart: {chart}");
+            stdout.WriteLine();
+            stdout.WriteLine($"Chart: {chart}");
         }
         return 0;
     }

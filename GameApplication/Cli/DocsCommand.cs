@@ -15,15 +15,15 @@ public static partial class DocsCommand
     {
         var root = new Option<string>("--root") { Description = "The repository folder (holding README.md and docs/).", DefaultValueFactory = _ => "." };
         var command = new Command("docs", "Check the docs: every linked picture and page exists, every scene is pictured on its chapter page (docs/chapters/<chapter>.md).") { root };
-        command.SetAction(r => Run(r.GetValue(root)!));
+        command.SetAction(r => Run(r.GetValue(root)!, r.InvocationConfiguration.Output));
         return command;
     }
 
-    public static int Run(string root)
+    public static int Run(string root, TextWriter stdout)
     {
         var problems = Check(root, SceneCatalog.All, out int pages, out int pictures);
-        foreach (var problem in problems) Console.WriteLine(problem);
-        Console.WriteLine(problems.Count == 0
+        foreach (var problem in problems) stdout.WriteLine(problem);
+        stdout.WriteLine(problems.Count == 0
             ? $"docs: {pages} pages, {pictures} pictures, every link resolves and every scene is pictured"
             : $"docs: {problems.Count} problem(s) in {pages} pages; pictures come from the goldens (`render --all --out Tests/Goldens`)");
         return problems.Count == 0 ? 0 : 1;

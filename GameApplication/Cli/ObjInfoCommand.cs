@@ -10,20 +10,20 @@ public static class ObjInfoCommand
     {
         var file = new Argument<string>("file") { Description = "The Wavefront OBJ file to read." };
         var command = new Command("obj-info", "Print the vertex and triangle counts of an OBJ file (a broken file: the error, exit code 2).") { file };
-        command.SetAction(parseResult => Run(parseResult.GetValue(file)!));
+        command.SetAction(r => Run(r.GetValue(file)!, r.InvocationConfiguration.Output));
         return command;
     }
 
     /// <exception cref="UserError">The file is missing or not valid OBJ.</exception>
-    static int Run(string path)
+    static int Run(string path, TextWriter stdout)
     {
         var mesh = ObjLoader.Load(path);
-        Console.WriteLine($"{path}:");
-        Console.WriteLine($"  vertices:            {mesh.VertexCount}");
-        Console.WriteLine($"  triangles:           {mesh.TriangleCount} (from {mesh.FaceCount} faces)");
-        Console.WriteLine($"  normals:             {mesh.NormalCount}{(mesh.HasNormals ? "" : " (faces use none)")}");
-        Console.WriteLine($"  texture coordinates: {mesh.TexCoordCount}{(mesh.HasTexCoords ? "" : " (faces use none)")}");
-        Console.WriteLine($"  drawn vertices:      {mesh.TriangleCount * 3} (flattened for DrawArrays)");
+        stdout.WriteLine($"{path}:");
+        stdout.WriteLine($"  vertices:            {mesh.VertexCount}");
+        stdout.WriteLine($"  triangles:           {mesh.TriangleCount} (from {mesh.FaceCount} faces)");
+        stdout.WriteLine($"  normals:             {mesh.NormalCount}{(mesh.HasNormals ? "" : " (faces use none)")}");
+        stdout.WriteLine($"  texture coordinates: {mesh.TexCoordCount}{(mesh.HasTexCoords ? "" : " (faces use none)")}");
+        stdout.WriteLine($"  drawn vertices:      {mesh.TriangleCount * 3} (flattened for DrawArrays)");
         return 0;
     }
 }

@@ -1,6 +1,7 @@
 using System.CommandLine;
 using System.CommandLine.Parsing;
 using System.Globalization;
+using GameFramework.Hosting;
 
 namespace GameApplication.Cli;
 
@@ -13,6 +14,24 @@ public static class OptionValues
 {
     /// <summary>The last frame a command renders: 100000 updates of 1/60 s, about 28 minutes of scene time.</summary>
     public const int MaxFrame = 100_000;
+
+    /// <summary>The book's window, and every command's default image size.</summary>
+    public const string DefaultSize = "800x600";
+
+    /// <summary>A <c>--size WxH</c> value.</summary>
+    /// <exception cref="UserError">Not of the form WxH with sides in 1..<see cref="OffscreenContext.MaxSize"/>.</exception>
+    public static (int Width, int Height) Size(string text)
+    {
+        var parts = text.ToLowerInvariant().Split('x');
+        if (parts.Length == 2 && int.TryParse(parts[0], NumberStyles.None, CultureInfo.InvariantCulture, out int w)
+            && int.TryParse(parts[1], NumberStyles.None, CultureInfo.InvariantCulture, out int h))
+        {
+            if (w < 1 || h < 1 || w > OffscreenContext.MaxSize || h > OffscreenContext.MaxSize)
+                throw new UserError($"--size {text}: width and height must be 1..{OffscreenContext.MaxSize}");
+            return (w, h);
+        }
+        throw new UserError($"--size '{ExitCodes.OneLine(text)}' is not WxH (for example {DefaultSize})");
+    }
 
     public static Option<int> Int(string name, string description, int min, int max, int defaultValue) =>
         new(name) { Description = $"{description} ({Range(min, max)})", CustomParser = r => ParseInt(r, name, min, max), DefaultValueFactory = _ => defaultValue };

@@ -27,7 +27,8 @@ public sealed class Progress : IDisposable
         this.task = task;
         this.total = Math.Max(total, 0);
         this.output = output ?? Console.Out;
-        this.interactive = interactive ?? !Console.IsOutputRedirected;
+        // A bar only on the terminal itself: a writer handed in (a test, a log) gets the plain lines.
+        this.interactive = interactive ?? (ReferenceEquals(this.output, Console.Out) && !Console.IsOutputRedirected);
         Draw();
     }
 

@@ -17,9 +17,9 @@ public static class ViewCommand
         var file = new Argument<string>("file") { Description = "The Wavefront OBJ file to show." };
         var output = new Option<string?>("--out") { Description = "Render offscreen to this PNG instead of opening the window." };
         var frame = OptionValues.Int("--frame", "Frame to render with --out (updates of 1/60 s; the camera orbits at 30°/s)", 0, OptionValues.MaxFrame, 0);
-        var size = new Option<string>("--size") { Description = "Image size WxH with --out.", DefaultValueFactory = _ => Program.DefaultSize };
+        var size = new Option<string>("--size") { Description = "Image size WxH with --out.", DefaultValueFactory = _ => OptionValues.DefaultSize };
         var command = new Command("view", "Show any OBJ file, lit and framed, orbiting (arrow keys turn and tilt).") { file, output, frame, size };
-        command.SetAction(r => Run(r.GetValue(file)!, r.GetValue(output), r.GetValue(frame), r.GetValue(size)!));
+        command.SetAction(r => Run(r.GetValue(file)!, r.GetValue(output), r.GetValue(frame), r.GetValue(size)!, r.InvocationConfiguration.Output));
         return command;
     }
 
@@ -31,22 +31,22 @@ public static class ViewCommand
 
     /// <exception cref="UserError">A bad --out or --size.</exception>
     /// <exception cref="InvalidDataException">The file is not valid OBJ (file and line named).</exception>
-    static int Run(string path, string? output, int frame, string size)
+    static int Run(string path, string? output, int frame, string size, TextWriter stdout)
     {
         if (output != null) OptionValues.CheckOutput("--out", output, isFolder: false);
-        var (width, height) = Program.ParseSize(size);
+        var (width, height) = OptionValues.Size(size);
         string fullPath = Path.GetFullPath(path);
         // Read once, here, so a broken file is reported before any window or context opens; the scene uses this copy.
         var scene = Scene(fullPath, Framed(ObjLoader.Load(path)));
         if (output == null)
         {
             using var window = MainGameWindow.Open(scene);
-            Console.WriteLine($"Keys: {scene.Keys}; {MainGameWindow.HostKeys}");
+            stdout.WriteLine($"Keys: {scene.Keys}; {MainGameWindow.HostKeys}");
             window.Run(60.0);
             return 0;
         }
         Png.Write(output, OffscreenHost.RenderFrame(scene.Create, frame, width, height));
-        Console.WriteLine(output);
+        stdout.WriteLine(output);
         return 0;
     }
 

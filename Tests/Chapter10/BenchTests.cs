@@ -43,7 +43,7 @@ public class BenchTests
     {
         string chart = Path.Combine(TestContext.CurrentContext.WorkDirectory, "bench-chart.png");
         File.Delete(chart);
-        var result = Cli.Run("bench", "--triangles", "200", "--triangles", "2000", "--seconds", "0.005", "--rounds", "2",
+        var result = Cli.RunInProcess("bench", "--triangles", "200", "--triangles", "2000", "--seconds", "0.005", "--rounds", "2",
             "--size", "32x32", "--chart", chart);
         Assert.That(result.ExitCode, Is.EqualTo(0), result.Stderr);
         var rows = result.Stdout.Split('\n').Where(l => l.StartsWith("| ", StringComparison.Ordinal)).ToList();
@@ -58,7 +58,7 @@ public class BenchTests
             Assert.That(rows, Has.Some.EqualTo("| 2,000 | vertex path (culled) | VBO | 6,000 | " +
                 $"{BenchCommand.CountOnce(BenchMesh.Create(2_000), BenchCommand.Method.Vbo, 32, 32).VertexShaderInvocations.ToString("N0", CultureInfo.InvariantCulture)} | 2,000 | 0 |"));
         });
-        var reversed = Cli.Run("bench", "--triangles", "200", "--seconds", "0.005", "--rounds", "2", "--size", "32x32", "--reverse");
+        var reversed = Cli.RunInProcess("bench", "--triangles", "200", "--seconds", "0.005", "--rounds", "2", "--size", "32x32", "--reverse");
         Assert.That(reversed.ExitCode, Is.EqualTo(0), reversed.Stderr);
         Assert.That(reversed.Stdout, Does.Contain("in reverse order").And.Contain("| 200 | full frame | ").And.Contain("| 200 | vertex path (culled) | "),
             "reversed, the cells are still printed in table order");
@@ -100,7 +100,7 @@ public class BenchTests
     [Test]
     public void Bad_sizes_exit_2()
     {
-        var result = Cli.Run("bench", "--triangles", "1");
+        var result = Cli.RunInProcess("bench", "--triangles", "1");
         Assert.That(result.ExitCode, Is.EqualTo(2));
         Assert.That(result.Stderr.Split('\n')[0].Trim(), Is.EqualTo("error: --triangles 1 is outside 2..20000000"), "one line names the argument (a hint may follow)");
     }

@@ -15,13 +15,13 @@ public class ViewCliTests
         // A quad far from the origin, without normals, wound clockwise: the viewer must still frame and show it.
         File.WriteAllText(obj, "v 100 50 7\nv 100 52 7\nv 102 52 7\nv 102 50 7\nf 1 2 3 4\n");
         string png = Path.Combine(dir, "view.png");
-        var result = Cli.Run("view", obj, "--out", png, "--size", "80x60");
+        var result = Cli.RunInProcess("view", obj, "--out", png, "--size", "80x60");
         Assert.That(result.ExitCode, Is.EqualTo(0), result.Stderr);
         var image = Png.Read(png);
         Pixels.AssertColor(image, 40, 30, (51, 204, 51), 1, "the unlit quad in the middle");
         Pixels.AssertColor(image, 1, 1, Pixels.CadetBlue, 0, "background");
 
-        result = Cli.Run("view", TestObjectAssetTests.AssetPath, "--out", png, "--size", "80x60");
+        result = Cli.RunInProcess("view", TestObjectAssetTests.AssetPath, "--out", png, "--size", "80x60");
         Assert.That(result.ExitCode, Is.EqualTo(0), result.Stderr);
         var (r, g, b, _) = Png.Read(png)[40, 30];
         Assert.That(g > 60 && r < 40 && b < 40, Is.True, "the lit head");
@@ -32,7 +32,7 @@ public class ViewCliTests
     {
         string obj = Path.Combine(TestContext.CurrentContext.WorkDirectory, "broken-view.obj");
         File.WriteAllText(obj, "v 0 0 0\nv 1 0\n");
-        var result = Cli.Run("view", obj);
+        var result = Cli.RunInProcess("view", obj);
         Assert.That(result.ExitCode, Is.EqualTo(2));
         Assert.That(result.Stderr.Trim(), Does.StartWith("error: ").And.Contain("broken-view.obj:2: 'v' needs 3 to 7 numbers"));
     }

@@ -20,7 +20,7 @@ public class CliTests
     [Test]
     public void ListShowsEverySceneWithSection()
     {
-        var result = Cli.Run("list");
+        var result = Cli.RunInProcess("list");
         Assert.That(result.ExitCode, Is.Zero, result.Stderr);
         var lines = result.Stdout.TrimEnd().Split('\n');
         Assert.That(lines, Has.Length.EqualTo(SceneCatalog.All.Count));
@@ -31,7 +31,7 @@ public class CliTests
     public void RenderWritesThePngItPrints()
     {
         string outDir = Path.Combine(TestContext.CurrentContext.WorkDirectory, "cli-render");
-        var result = Cli.Run("render", "primitives-sample", "--frame", "0", "--frame", "2", "--size", "160x120", "--out", outDir);
+        var result = Cli.RunInProcess("render", "primitives-sample", "--frame", "0", "--frame", "2", "--size", "160x120", "--out", outDir);
         Assert.That(result.ExitCode, Is.Zero, result.Stderr);
         var printed = result.Stdout.Trim().Split('\n').Select(l => l.Trim()).ToArray();
         Assert.That(printed, Is.EqualTo(new[] { Path.Combine(outDir, "primitives-sample", "frame-0.png"), Path.Combine(outDir, "primitives-sample", "frame-2.png") }));
@@ -41,23 +41,23 @@ public class CliTests
     }
 
     [Test]
-    public void UnknownSceneIsAUserError() => AssertUserFacingError(Cli.Run("render", "no-such-scene"), 2, "no-such-scene");
+    public void UnknownSceneIsAUserError() => AssertUserFacingError(Cli.RunInProcess("render", "no-such-scene"), 2, "no-such-scene");
 
     [TestCase("0x0")]
     [TestCase("12")]
     [TestCase("-5x10")]
-    public void BadSizeIsAUserError(string size) => AssertUserFacingError(Cli.Run("render", "clear-window", "--size", size), 2, size);
+    public void BadSizeIsAUserError(string size) => AssertUserFacingError(Cli.RunInProcess("render", "clear-window", "--size", size), 2, size);
 
     [Test]
     public void UnwritableOutputIsAUserError()
     {
         string file = Path.Combine(TestContext.CurrentContext.WorkDirectory, "a-file");
         File.WriteAllText(file, "not a folder");
-        AssertUserFacingError(Cli.Run("render", "clear-window", "--out", file), 2, "a-file");
+        AssertUserFacingError(Cli.RunInProcess("render", "clear-window", "--out", file), 2, "a-file");
     }
 
     [Test]
-    public void UnknownOptionIsAUserError() => Assert.That(Cli.Run("render", "--bogus").ExitCode, Is.EqualTo(2));
+    public void UnknownOptionIsAUserError() => Assert.That(Cli.RunInProcess("render", "--bogus").ExitCode, Is.EqualTo(2));
 
     [Test]
     public void WindowWithoutDisplaySaysSo() =>
@@ -70,7 +70,7 @@ public class CliTests
     [Test]
     public void InfoPrintsTheRenderer()
     {
-        var result = Cli.Run("info");
+        var result = Cli.RunInProcess("info");
         Assert.That(result.ExitCode, Is.Zero, result.Stderr);
         Assert.That(result.Stdout, Does.Contain("renderer:").And.Contain("version:"));
         TestContext.Out.WriteLine(result.Stdout);

@@ -8,7 +8,7 @@ public class ObjInfoCliTests
     [Test]
     public void Prints_the_counts_of_the_stand_in_head()
     {
-        var result = Cli.Run("obj-info", TestObjectAssetTests.AssetPath);
+        var result = Cli.RunInProcess("obj-info", TestObjectAssetTests.AssetPath);
         Assert.That(result.ExitCode, Is.EqualTo(0), result.Stderr);
         Assert.That(result.Stdout, Does.Contain("vertices:            514"));
         Assert.That(result.Stdout, Does.Contain("triangles:           996 (from 996 faces)"));
@@ -21,7 +21,7 @@ public class ObjInfoCliTests
     {
         string path = Path.Combine(TestContext.CurrentContext.WorkDirectory, "broken.obj");
         File.WriteAllText(path, text);
-        var result = Cli.Run("obj-info", path);
+        var result = Cli.RunInProcess("obj-info", path);
         Assert.That(result.ExitCode, Is.EqualTo(2));
         Assert.That(result.Stdout, Is.Empty);
         var lines = result.Stderr.Split('\n', StringSplitOptions.RemoveEmptyEntries);
@@ -32,7 +32,7 @@ public class ObjInfoCliTests
     [Test]
     public void A_missing_file_exits_2()
     {
-        var result = Cli.Run("obj-info", "no-such-file.obj");
+        var result = Cli.RunInProcess("obj-info", "no-such-file.obj");
         Assert.That(result.ExitCode, Is.EqualTo(2));
         Assert.That(result.Stderr.Trim(), Is.EqualTo("error: no-such-file.obj: no such OBJ file"));
     }

@@ -226,8 +226,18 @@ public class BadInputTests
             ? [.. Directory.GetDirectories($"/proc/{pid}/task").SelectMany(t => File.Exists(Path.Combine(t, "children")) ? File.ReadAllText(Path.Combine(t, "children")).Split(' ', StringSplitOptions.RemoveEmptyEntries) : []).Select(int.Parse)]
             : [];
 
-    /// <summary>Starts the program, sends Ctrl+C after <paramref name="after"/>, and gives what it did.</summary>
-    static (int ExitCode, string Stderr, TimeSpan Stopping, int[] Children) Interrupt(IDictionary<string, string?>? environment, TimeSpan after, bool waitForChild, params string[] args)
+    /// <summary>Whether the process has mapped a shared library whose file name contains <paramref name="name"/>.</summary>
+    static bool HasLoaded(int pid, string name)
+    {
+        try { return File.ReadLines($"/proc/{pid}/maps").Any(l => l.Contains(name, StringComparison.Ordinal)); }
+        catch (IOException) { return false; }
+    }
+
+    /// <summary>
+    /// Starts the program, waits until <paramref name="ready"/> says it is at work (a library it only loads once its
+    /// command runs, a child it starts), then <paramref name="after"/> more, sends Ctrl+C and gives what it did.
+    /// </summary>
+    static (int ExitCode, string Stderr, TimeSpan Stopping, int[] Children) Interrupt(IDictionary<string, string?>? environment, Func<int, bool> ready, TimeSpan after, params string[] args)
     {
         var start = new ProcessStartInfo("dotnet") { RedirectStandardOutput = true, RedirectStandardError = true, WorkingDirectory = TestContext.CurrentContext.WorkDirectory };
         start.ArgumentList.Add(Path.Combine(AppContext.BaseDirectory, "GameApplication.dll"));
@@ -237,7 +247,7 @@ public class BadInputTests
         var stdout = process.StandardOutput.ReadToEndAsync();
         var stderr = process.StandardError.ReadToEndAsync();
         var waited = Stopwatch.StartNew();
-        while (waitForChild && Children(process.Id).Length == 0 && waited.Elapsed < TimeSpan.FromSeconds(60) && !process.HasExited) Thread.Sleep(100);
+        while (!ready(process.Id) && waited.Elapsed < TimeSpan.FromSeconds(60) && !process.HasExited) Thread.Sleep(50);
         Thread.Sleep(after);
         if (process.HasExited) Assert.Fail($"`{string.Join(' ', args)}` ended before it could be interrupted: {stderr.Result}");
         int[] children = Children(process.Id);
@@ -256,7 +266,7 @@ public class BadInputTests
     {
         string folder = Work("bad-input-interrupted-render");
         if (Directory.Exists(folder)) Directory.Delete(folder, recursive: true);
-        var (code, stderr, stopping, _) = Interrupt(null, TimeSpan.FromSeconds(4), false, "render", "snow", "--frame", "100000", "--out", folder);
+        var (code, stderr, stopping, _) = Interrupt(null, pid => HasLoaded(pid, "libOSMesa"), TimeSpan.FromSeconds(0.5), "render", "snow", "--frame", "100000", "--out", folder);
         Assert.Multiple(() =>
         {
             Assert.That(code, Is.EqualTo(CtrlC.ExitCode));
@@ -270,7 +280,7 @@ public class BadInputTests
     public void CtrlCStopsTheWindow()
     {
         if (Environment.GetEnvironmentVariable("DISPLAY") is not { Length: > 0 }) Assert.Ignore("no X display (CI sets DISPLAY)");
-        var (code, stderr, _, _) = Interrupt(null, TimeSpan.FromSeconds(6), false, "window", "snow", "--frames", "100000", "--screenshot", Work("bad-input-window.png"));
+        var (code, stderr, _, _) = Interrupt(null, pid => HasLoaded(pid, "libGLX_mesa"), TimeSpan.FromSeconds(1), "window", "snow", "--frames", "100000", "--screenshot", Work("bad-input-window.png"));
         Assert.That(code, Is.EqualTo(CtrlC.ExitCode), stderr);
         Assert.That(stderr, Is.EqualTo(CtrlC.Line));
         Assert.That(File.Exists(Work("bad-input-window.png")), Is.False);
@@ -280,7 +290,7 @@ public class BadInputTests
     public void CtrlCStopsACheckAndTheStudentsProcessWithIt()
     {
         string assembly = StudentAssemblies.Build("Mixed", StudentAssemblies.MixedSource);
-        var (code, stderr, _, children) = Interrupt(null, TimeSpan.FromSeconds(3), true, "check", "rotate", "--assembly", assembly, "--out", Work("bad-input-interrupted-check"));
+        var (code, stderr, _, children) = Interrupt(null, pid => Children(pid).Length > 0, TimeSpan.FromSeconds(0.5), "check", "rotate", "--assembly", assembly, "--out", Work("bad-input-interrupted-check"));
         Assert.Multiple(() =>
         {
             Assert.That(code, Is.EqualTo(CtrlC.ExitCode), stderr);

@@ -21,11 +21,30 @@ public class BrowserPageTests
         Candidates.FirstOrDefault(File.Exists)
         ?? throw new IgnoreException("no Chromium installed (`apt-get install chromium`, as .ci/run does): the HTML pages are not opened in a browser");
 
-    static async Task<T> WithPage<T>(string file, string name, Func<IPage, Task<T>> check, bool hasImages = true)
+    // One Playwright driver and one Chromium for the fixture: starting them is most of what a page costs.
+    IPlaywright? playwright;
+    IBrowser? browser;
+
+    [OneTimeSetUp]
+    public async Task StartTheBrowser()
     {
-        using var playwright = await Playwright.CreateAsync();
-        await using var browser = await playwright.Chromium.LaunchAsync(new() { ExecutablePath = Chromium(), Headless = true, Args = ["--no-sandbox"] });
-        var page = await browser.NewPageAsync(new() { ViewportSize = new() { Width = 1280, Height = 900 } });
+        string chromium = Chromium();
+        playwright = await Playwright.CreateAsync();
+        browser = await playwright.Chromium.LaunchAsync(new() { ExecutablePath = chromium, Headless = true, Args = ["--no-sandbox"] });
+    }
+
+    [OneTimeTearDown]
+    public async Task StopTheBrowser()
+    {
+        if (browser != null) await browser.DisposeAsync();
+        playwright?.Dispose();
+    }
+
+    async Task<T> WithPage<T>(string file, string name, Func<IPage, Task<T>> check, bool hasImages = true)
+    {
+        var browser = this.browser!;
+        await using var context = await browser.NewContextAsync(new() { ViewportSize = new() { Width = 1280, Height = 900 } });
+        var page = await context.NewPageAsync();
         await page.GotoAsync(new Uri(file).AbsoluteUri, new() { WaitUntil = WaitUntilState.Load });
         string shot = Path.Combine(TestContext.CurrentContext.WorkDirectory, $"browser-{name}.png");
         await page.ScreenshotAsync(new() { Path = shot, FullPage = true });
@@ -35,12 +54,12 @@ public class BrowserPageTests
         var broken = await page.EvaluateAsync<string[]>("() => [...document.images].filter(i => !(i.complete && i.naturalWidth > 0)).map(i => i.getAttribute('src'))");
         if (hasImages) Assert.That(images, Is.GreaterThan(0), $"{name} has pictures");
         Assert.That(broken, Is.Empty, $"{name}: images that did not load");
-        await AssertLinksResolve(browser, page, name);
+        await AssertLinksResolve(context, page, name);
         return await check(page);
     }
 
     /// <summary>Every link to a file points at one that exists, and every #fragment at an element of that page.</summary>
-    static async Task AssertLinksResolve(IBrowser browser, IPage page, string name)
+    static async Task AssertLinksResolve(IBrowserContext context, IPage page, string name)
     {
         var links = await page.EvaluateAsync<string[]>("() => [...document.querySelectorAll('a[href]')].map(a => a.href)");
         var problems = new List<string>();
@@ -54,7 +73,7 @@ public class BrowserPageTests
             if (uri.Fragment.Length <= 1 || !path.EndsWith(".html", StringComparison.Ordinal)) continue;
             if (!checkedPages.TryGetValue(path, out var target))
             {
-                target = await browser.NewPageAsync();
+                target = await context.NewPageAsync();
                 await target.GotoAsync(new Uri(path).AbsoluteUri);
                 checkedPages[path] = target;
             }
@@ -75,7 +94,6 @@ public class BrowserPageTests
     [Test]
     public async Task TheGalleryInABrowser()
     {
-        Chromium();
         string outDir = Folder("browser-gallery");
         // A few scenes of three chapters, with a docs folder of their pages, so the cards' links have somewhere to go.
         var scenes = new[] { "primitives-sample", "culling", "mr-roboto", "snow" }.Select(SceneCatalog.Find).ToList();
@@ -94,16 +112,8 @@ public class BrowserPageTests
     [Test]
     public async Task TheRosterAndACheckReportInABrowser()
     {
-        Chromium();
-        string work = Folder("browser-roster");
-        string classDir = Path.Combine(work, "class"), outDir = Path.Combine(work, "out");
-        foreach (var (student, source) in new[] { ("ann", ClassRosterTests.Squares + ClassRosterTests.Culling(true)), ("ben", ClassRosterTests.Squares + ClassRosterTests.Culling(false)) })
-        {
-            string dll = StudentAssemblies.Build($"Browser_{student}", ClassRosterTests.Usings + $"\nnamespace {student};\n" + source);
-            Directory.CreateDirectory(Path.Combine(classDir, student));
-            File.Copy(dll, Path.Combine(classDir, student, Path.GetFileName(dll)));
-        }
-        var result = Cli.Run("check", "polygon-modes", "culling", "matrix-stack", "--class", classDir, "--out", outDir);
+        // The class of ClassRosterTests (alice passes both exercises, bob fails one, carol breaks both, dave handed in nothing).
+        var (result, outDir) = ClassRosterTests.Roster;
         Assert.That(result.ExitCode, Is.EqualTo(1), result.Stdout + result.Stderr);
 
         await WithPage(Path.Combine(outDir, "index.html"), "roster", async page =>
@@ -111,15 +121,15 @@ public class BrowserPageTests
             int rows = await page.Locator("tr.student-row").CountAsync();
             int complete = int.Parse(await page.InnerTextAsync("#complete"), CultureInfo.InvariantCulture);
             int allPass = await page.EvaluateAsync<int>("() => [...document.querySelectorAll('tr.student-row')].filter(r => r.querySelectorAll('td.FAIL, td.problem').length === 0).length");
-            Assert.That(rows, Is.EqualTo(2), "one row per student");
+            Assert.That(rows, Is.EqualTo(4), "one row per student, the one who handed in nothing too");
             Assert.That(complete, Is.EqualTo(allPass), "the summary's 'passed every exercise' = rows with no FAIL");
             var passed = await page.EvaluateAsync<string[]>("() => [...document.querySelectorAll('td.passed')].map(t => t.textContent)");
             var passCells = await page.EvaluateAsync<int[]>("() => [...document.querySelectorAll('tr.student-row')].map(r => r.querySelectorAll('td.PASS').length)");
-            Assert.That(passed, Is.EqualTo(passCells.Select(n => $"{n}/3").ToArray()), "each row's passed count = its PASS cells");
+            Assert.That(passed, Is.EqualTo(passCells.Select(n => $"{n}/2").ToArray()), "each row's passed count = its PASS cells");
             return 0;
         }, hasImages: false); // the roster is a table of verdicts; its links lead to the reports' pictures
         // A student's check report, reached from the roster's link.
-        await WithPage(Path.Combine(outDir, "ann", "index.html"), "check-report", async page =>
+        await WithPage(Path.Combine(outDir, "alice", "index.html"), "check-report", async page =>
         {
             string summary = await page.InnerTextAsync("h1 + p");
             var m = Regex.Match(summary, @"^(\d+) of (\d+) exercise");

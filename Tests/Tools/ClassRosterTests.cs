@@ -65,8 +65,14 @@ public class ClassRosterTests
         public class Hangs : Game { public override void Update(float dTime) { while (true) Thread.SpinWait(1000); } }
         """;
 
-    [Test]
-    public void EveryStudentIsCheckedAndTheRosterSaysWhoPassedWhat()
+    /// <summary>The class above, checked once per test run (the browser tests open the same pages).</summary>
+    internal sealed record Checked(Support.Cli.Result Result, string OutDir);
+
+    static readonly Lazy<Checked> Once = new(CheckTheClass);
+
+    internal static Checked Roster => Once.Value;
+
+    static Checked CheckTheClass()
     {
         string work = Path.Combine(TestContext.CurrentContext.WorkDirectory, "roster-test");
         if (Directory.Exists(work)) Directory.Delete(work, recursive: true);
@@ -83,8 +89,16 @@ public class ClassRosterTests
             Directory.CreateDirectory(Path.Combine(classDir, student));
             File.Copy(dll, Path.Combine(classDir, student, Path.GetFileName(dll)));
         }
+        // In this process: the checker's own work is the same here as in the program (the program itself is run by
+        // CheckAllCliTests); the students still run in processes of their own. carol's hang costs the 3 s timeout:
+        // each exercise's clock starts when its process reports it started, so start-up is not in it.
+        return new(Support.Cli.RunInProcess("check", "polygon-modes", "culling", "--class", classDir, "--out", outDir, "--timeout", "3"), outDir);
+    }
 
-        var result = Cli.Run("check", "polygon-modes", "culling", "--class", classDir, "--out", outDir, "--timeout", "15");
+    [Test]
+    public void EveryStudentIsCheckedAndTheRosterSaysWhoPassedWhat()
+    {
+        var (result, outDir) = Roster;
         Assert.That(result.ExitCode, Is.EqualTo(1), result.Stdout + result.Stderr);
         var csv = File.ReadAllLines(Path.Combine(outDir, "roster.csv"));
         Assert.Multiple(() =>

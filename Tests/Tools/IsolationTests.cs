@@ -10,7 +10,7 @@ namespace Tests.Tools;
 /// </summary>
 public class IsolationTests
 {
-    static readonly IsolationLimits Limits = new(TimeSpan.FromSeconds(10), IsolationLimits.MinMemoryMegabytes);
+    static readonly IsolationLimits Limits = new(TimeSpan.FromSeconds(3), IsolationLimits.MinMemoryMegabytes);
 
     static (int ExitCode, string Stdout, string[] Csv) Check(string[] ids, string assembly, Isolation isolation, string name)
     {
