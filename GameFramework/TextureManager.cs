@@ -20,8 +20,12 @@ namespace GameFramework;
 /// </remarks>
 public sealed class TextureManager
 {
-    /// <summary>The shared manager the scenes use (the book's singleton).</summary>
-    public static TextureManager Instance { get; private set; } = new();
+    // One per thread, as a GL context is current on one thread only and the handles it gives out belong to that
+    // context: the grader renders a student's scene and the reference on threads of their own.
+    [ThreadStatic] static TextureManager? instance;
+
+    /// <summary>The shared manager the scenes use (the book's singleton), one for each thread's GL context.</summary>
+    public static TextureManager Instance { get => instance ??= new(); private set => instance = value; }
 
     /// <summary>
     /// Makes <paramref name="manager"/> the one <see cref="Instance"/> returns and gives back the previous one: for a

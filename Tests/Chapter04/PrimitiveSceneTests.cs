@@ -11,6 +11,8 @@ namespace Tests.Chapter04;
 /// Independent checks of the 1.4 scenes at 400x300, probing where the NDC maths of the book's vertices puts each
 /// primitive: col = (x + 1) * 200, row = (1 - y) * 150.
 /// </summary>
+// A test here reads what a scene prints with Console.SetOut, which is the whole process's.
+[NonParallelizable]
 public class PrimitiveSceneTests
 {
     static readonly (int R, int G, int B) White = Pixels.White, Bg = Pixels.CadetBlue;

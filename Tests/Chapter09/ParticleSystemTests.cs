@@ -4,6 +4,8 @@ using Math_Implementation;
 namespace Tests.Chapter09;
 
 /// <summary>1.9.2.2: the base system's pool and Emit, without GL.</summary>
+// A test here reads what a scene prints with Console.SetOut, which is the whole process's.
+[NonParallelizable]
 public class ParticleSystemTests
 {
     sealed class Counting(int max) : ParticleSystem(max, new Vector3(1, 2, 3))

@@ -18,22 +18,19 @@ public static class TestRender
 
     // A catalogue scene's frame is the same bytes however often it is rendered (the host tests prove it), so each
     // (scene, frame, size, alpha) is rendered once per run and every test that reads it gets its own copy.
-    static readonly Dictionary<(string, int, int, int, bool), RgbaImage> Rendered = [];
-    static readonly Lock RenderedLock = new();
+    static readonly System.Collections.Concurrent.ConcurrentDictionary<(string, int, int, int, bool), Lazy<RgbaImage>> Rendered = new();
 
     /// <param name="keepAlpha">Keep the frame buffer's alpha (tests of destination alpha); otherwise opaque, as on screen.</param>
     public static RgbaImage Frame(string sceneId, int frame, int width = Width, int height = Height, bool keepAlpha = false)
     {
-        lock (RenderedLock)
+        // Fixtures run on two threads: a frame is rendered once, by whichever thread asks first, while other frames
+        // render on the other thread (each thread has its own GL context).
+        var image = Rendered.GetOrAdd((sceneId, frame, width, height, keepAlpha), key => new(() =>
         {
-            var key = (sceneId, frame, width, height, keepAlpha);
-            if (!Rendered.TryGetValue(key, out var image))
-            {
-                var scene = SceneCatalog.Find(sceneId);
-                Rendered[key] = image = OffscreenHost.RenderFrame(scene.Create, frame, width, height, scene.Script, keepAlpha, scene.EveryFrame);
-            }
-            return new RgbaImage(image.Width, image.Height, (byte[])image.Pixels.Clone());
-        }
+            var scene = SceneCatalog.Find(sceneId);
+            return OffscreenHost.RenderFrame(scene.Create, frame, width, height, scene.Script, keepAlpha, scene.EveryFrame);
+        })).Value;
+        return new RgbaImage(image.Width, image.Height, (byte[])image.Pixels.Clone());
     }
 
     public static RgbaImage Frame(Func<Game> create, int frame, int width = Width, int height = Height, InputScript? script = null) =>

@@ -12,7 +12,6 @@ namespace Tests.Tools;
 /// Debian's chromium package installs it; .ci/run installs it): every image has loaded, every link resolves, the
 /// summary's counts match the rows, and a screenshot of each page is attached to the test.
 /// </summary>
-[NonParallelizable]
 public class BrowserPageTests
 {
     static readonly string[] Candidates = ["/usr/bin/chromium", "/usr/bin/chromium-browser", "/usr/lib/chromium/chromium"];

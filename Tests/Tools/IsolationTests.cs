@@ -8,6 +8,8 @@ namespace Tests.Tools;
 /// without end, call Environment.Exit, write to a wild address, throw — that exercise fails with the reason, and
 /// every other exercise is graded as if it had run alone. The checker runs in this process; the students' in theirs.
 /// </summary>
+// The two checks wait on processes of their own, so they run side by side.
+[Parallelizable(ParallelScope.Children)]
 public class IsolationTests
 {
     static readonly IsolationLimits Limits = new(TimeSpan.FromSeconds(3), IsolationLimits.MinMemoryMegabytes);
