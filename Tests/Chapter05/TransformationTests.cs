@@ -59,20 +59,7 @@ public class TransformationTests
         GL.MatrixMode(MatrixMode.Modelview);
     }
 
-    [Test]
-    public void GLCallsPostMultiplyLikeOurModelMatrices()
-    {
-        using var context = new OffscreenContext(8, 8);
-        GL.MatrixMode(MatrixMode.Modelview);
-        GL.LoadIdentity();
-        GL.Translate(0.20f, 0.0f, -0.25f);
-        GL.Rotate(45.0f, 1.0f, 0.0f, 0.0f);
-        GL.Rotate(73.0f, 0.0f, 1.0f, 0.0f);
-        GL.Scale(0.05f, 0.05f, 0.05f);
-        var expected = Matrix4.Translate(new Vector3(0.20f, 0, -0.25f)) * Matrix4.AngleAxis(45, 1, 0, 0)
-                       * Matrix4.AngleAxis(73, 0, 1, 0) * Matrix4.Scale(0.05f);
-        AssertClose(ReadMatrix(GetPName.ModelviewMatrix), expected, 1e-6f, "T·Rx·Ry·S");
-    }
+    // That GL post-multiplies like our model matrices (1.5.5.1's T·Rx·Ry·S) is OpenGLComparisonTests.BookTransformChainsMatchGL.
 
     [Test]
     public void StacksAreAtLeastAsDeepAsTheBookSays()

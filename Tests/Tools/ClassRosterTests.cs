@@ -16,30 +16,6 @@ public class ClassRosterTests
         using OpenTK.Input;
         """;
 
-    internal const string Squares = """
-        [Exercise("polygon-modes")]
-        public class Squares : Game
-        {
-            static void Square(float centre)
-            {
-                GL.Begin(PrimitiveType.Polygon);
-                GL.Vertex2(centre - 0.15f, -0.15f); GL.Vertex2(centre + 0.15f, -0.15f);
-                GL.Vertex2(centre + 0.15f, 0.15f); GL.Vertex2(centre - 0.15f, 0.15f);
-                GL.End();
-            }
-
-            public override void Render()
-            {
-                GL.PolygonMode(MaterialFace.Front, PolygonMode.Line); Square(-0.8f);
-                GL.PolygonMode(MaterialFace.Back, PolygonMode.Point); Square(-0.4f);
-                GL.PolygonMode(MaterialFace.FrontAndBack, PolygonMode.Fill); Square(0.0f);
-                GL.PolygonMode(MaterialFace.Back, PolygonMode.Line); Square(0.4f);
-                GL.PolygonMode(MaterialFace.FrontAndBack, PolygonMode.Line); Square(0.8f);
-                GL.PolygonMode(MaterialFace.FrontAndBack, PolygonMode.Fill);
-            }
-        }
-        """;
-
     internal static string Culling(bool toggles) => $$"""
         [Exercise("culling")]
         public class Winding : Game
@@ -80,8 +56,8 @@ public class ClassRosterTests
         Directory.CreateDirectory(Path.Combine(classDir, "dave")); // handed in nothing
         foreach (var (student, source) in new[]
                  {
-                     ("alice", Squares + Culling(toggles: true)),
-                     ("bob", Squares + Culling(toggles: false)),
+                     ("alice", StudentAssemblies.Squares + Culling(toggles: true)),
+                     ("bob", StudentAssemblies.Squares + Culling(toggles: false)),
                      ("carol", Broken),
                  })
         {

@@ -38,22 +38,8 @@ public static class StudentAssemblies
         }
     }
 
-    /// <summary>
-    /// A class of students, each exercise done a different way: one right (written from the prompt, not from the
-    /// reference), one subtly wrong, and the ways untrusted code breaks a checker that runs it in-process.
-    /// </summary>
-    public const string MixedSource = """
-        using System;
-        using System.Collections.Generic;
-        using System.Runtime.InteropServices;
-        using System.Threading;
-        using GameFramework;
-        using GameFramework.Exercises;
-        using OpenTK.Graphics.OpenGL;
-        using OpenTK.Input;
-
-        namespace Mixed;
-
+    /// <summary>Right, written from the prompt: five squares, modes Front Line, Back Point, FrontAndBack Fill, Back Line, FrontAndBack Line.</summary>
+    public const string Squares = """
         /// Right: five squares, modes Front Line, Back Point, FrontAndBack Fill, Back Line, FrontAndBack Line.
         [Exercise("polygon-modes")]
         public class Squares : Game
@@ -78,7 +64,25 @@ public static class StudentAssemblies
                 GL.PolygonMode(MaterialFace.FrontAndBack, PolygonMode.Fill);
             }
         }
+        """;
 
+    /// <summary>
+    /// A class of students, each exercise done a different way: one right (written from the prompt, not from the
+    /// reference), one subtly wrong, and the ways untrusted code breaks a checker that runs it in-process.
+    /// </summary>
+    public const string MixedSource = $$"""
+        using System;
+        using System.Collections.Generic;
+        using System.Runtime.InteropServices;
+        using System.Threading;
+        using GameFramework;
+        using GameFramework.Exercises;
+        using OpenTK.Graphics.OpenGL;
+        using OpenTK.Input;
+
+        namespace Mixed;
+
+        {{Squares}}
         /// Subtly wrong: culls back faces, but Space never switches the front face to clockwise.
         [Exercise("culling")]
         public class Culled : Game
