@@ -12,6 +12,7 @@ namespace Tests.Tools;
 /// Debian's chromium package installs it; .ci/run installs it): every image has loaded, every link resolves, the
 /// summary's counts match the rows, and a screenshot of each page is attached to the test.
 /// </summary>
+[Order(2)] // the longest fixtures of the namespace start first, so the others fill the second thread beside them
 public class BrowserPageTests
 {
     static readonly string[] Candidates = ["/usr/bin/chromium", "/usr/bin/chromium-browser", "/usr/lib/chromium/chromium"];

@@ -10,6 +10,7 @@ namespace Tests.Tools;
 /// of its own); one test runs the real executable, for what only a child process shows: Main's exit code and output
 /// redirected to a file.
 /// </summary>
+[Order(3)] // the longest fixtures of the namespace start first, so the others fill the second thread beside them
 public class CheckAllCliTests
 {
     static string Folder(string name)

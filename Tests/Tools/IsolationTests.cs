@@ -10,6 +10,7 @@ namespace Tests.Tools;
 /// </summary>
 // The two checks wait on processes of their own, so they run side by side.
 [Parallelizable(ParallelScope.Children)]
+[Order(1)] // the longest fixtures of the namespace start first, so the others fill the second thread beside them
 public class IsolationTests
 {
     static readonly IsolationLimits Limits = new(TimeSpan.FromSeconds(3), IsolationLimits.MinMemoryMegabytes);
