@@ -35,36 +35,61 @@ public static class ClassRoster
         Directory.CreateDirectory(folder);
 
         var references = new CheckCommand.References(exercises, limits.Timeout);
+        // Students are checked side by side, one per processor (each in processes of their own, so nothing of one
+        // reaches another); each one's lines are kept and printed in roster order as soon as the students before
+        // them are done, so the output reads the same whatever finishes first.
+        var checkedStudents = students.Select(_ => new TaskCompletionSource<(StudentRow Row, string Lines, string Warnings)>()).ToArray();
+        int next = -1;
+        for (int worker = 0; worker < Math.Clamp(Environment.ProcessorCount, 1, students.Count); worker++)
+            _ = Task.Factory.StartNew(() =>
+            {
+                for (int i; (i = Interlocked.Increment(ref next)) < students.Count;)
+                {
+                    var (name, assembly, problem) = students[i];
+                    try { checkedStudents[i].SetResult(CheckStudent(name, assembly, problem, exercises, folder, references, limits, isolation)); }
+                    catch (Exception e) { checkedStudents[i].SetException(e); } // EnvironmentError: reported below, in roster order
+                }
+            }, CancellationToken.None, TaskCreationOptions.LongRunning, TaskScheduler.Default);
         var rows = new List<StudentRow>();
-        foreach (var (name, assembly, problem) in students)
+        foreach (var check in checkedStudents)
         {
-            stdout.WriteLine($"== {name}");
-            if (problem != null)
-            {
-                stdout.WriteLine($"FAIL  {name}: {problem}");
-                rows.Add(new(name, assembly, [], problem));
-                continue;
-            }
-            string studentOut = Path.Combine(folder, name);
-            try
-            {
-                ExerciseDiscovery.CheckStudentAssembly(assembly!);
-                Directory.CreateDirectory(studentOut);
-                CheckReport.Prepare(studentOut);
-                var results = CheckCommand.CheckOne(exercises, assembly, false, studentOut, references, limits, isolation, stdout, stderr, out _);
-                rows.Add(new(name, assembly, results, null));
-                stdout.WriteLine($"{results.Count(r => r.Passed)} of {results.Count} passed ({name})");
-            }
-            catch (UserError e)
-            {
-                stdout.WriteLine($"FAIL  {name}: {e.Message}");
-                rows.Add(new(name, assembly, [], e.Message));
-            }
+            var (row, lines, warnings) = check.Task.GetAwaiter().GetResult(); // rethrows an EnvironmentError as itself
+            stdout.Write(lines);
+            stderr.Write(warnings);
+            rows.Add(row);
         }
         string page = Write(folder, exercises, rows);
         int everything = rows.Count(r => r.Problem == null && r.Passed == exercises.Count);
         stdout.WriteLine($"{everything} of {rows.Count} students passed every exercise; roster: {page}");
         return everything == rows.Count ? ExitCodes.Success : ExitCodes.Failure;
+    }
+
+    /// <summary>One student, checked as <c>check --assembly</c> would; their lines for stdout and stderr.</summary>
+    static (StudentRow Row, string Lines, string Warnings) CheckStudent(string name, string? assembly, string? problem,
+        IReadOnlyList<SceneInfo> exercises, string folder, CheckCommand.References references, IsolationLimits limits, Isolation isolation)
+    {
+        var (stdout, stderr) = (new StringWriter(), new StringWriter());
+        stdout.WriteLine($"== {name}");
+        if (problem != null)
+        {
+            stdout.WriteLine($"FAIL  {name}: {problem}");
+            return (new(name, assembly, [], problem), stdout.ToString(), "");
+        }
+        string studentOut = Path.Combine(folder, name);
+        try
+        {
+            ExerciseDiscovery.CheckStudentAssembly(assembly!);
+            Directory.CreateDirectory(studentOut);
+            CheckReport.Prepare(studentOut);
+            var results = CheckCommand.CheckOne(exercises, assembly, false, studentOut, references, limits, isolation, stdout, stderr, out _);
+            stdout.WriteLine($"{results.Count(r => r.Passed)} of {results.Count} passed ({name})");
+            return (new(name, assembly, results, null), stdout.ToString(), stderr.ToString());
+        }
+        catch (UserError e)
+        {
+            stdout.WriteLine($"FAIL  {name}: {e.Message}");
+            return (new(name, assembly, [], e.Message), stdout.ToString(), stderr.ToString());
+        }
     }
 
     /// <summary>The students of DIR in name order: each sub-folder (its .dll) and each .dll directly in DIR.</summary>
