@@ -86,6 +86,14 @@ public class ClassRosterTests
             Assert.That(csv[4], Does.StartWith("dave,0,,,").And.Contain("no .dll"));
             Assert.That(result.Stdout, Does.Contain("1 of 4 students passed every exercise"));
         });
+        // Students are checked side by side, but each one's lines stand together, in roster order.
+        var blocks = result.Stdout.Split("== ", StringSplitOptions.RemoveEmptyEntries).Select(b => b.Split('\n')[0].Trim()).ToArray();
+        Assert.That(blocks, Is.EqualTo(new[] { "alice", "bob", "carol", "dave" }), result.Stdout);
+        foreach (var student in new[] { "alice", "bob", "carol" })
+        {
+            string block = result.Stdout.Split("== ").Single(b => b.StartsWith(student, StringComparison.Ordinal));
+            Assert.That(block, Does.Contain("polygon-modes").And.Contain("culling").And.Contain($"passed ({student})"), block);
+        }
         string roster = File.ReadAllText(Path.Combine(outDir, "index.html"));
         Assert.That(roster, Does.Contain("href=\"alice/index.html#culling\">PASS").And.Contain("href=\"bob/index.html#culling\">FAIL"));
         string carol = File.ReadAllText(Path.Combine(outDir, "carol", "summary.csv"));
