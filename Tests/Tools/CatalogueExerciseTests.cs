@@ -29,7 +29,7 @@ public class CatalogueExerciseTests
     /// <summary>
     /// Every untouched starter renders without error and fails against its reference: a starter that passed would tell
     /// a student the work is done. (The starters are the companion's own code, so they render here; a student's
-    /// code runs in a process of its own, IsolationTests.)
+    /// code runs in a process of its own, IsolationChecks.)
     /// </summary>
     [TestCaseSource(nameof(Exercises))]
     public void TheUntouchedStarterFails(string id)

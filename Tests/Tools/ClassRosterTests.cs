@@ -38,7 +38,7 @@ public class ClassRosterTests
         public class Throws : Game { public override void Initialize() => throw new System.InvalidOperationException("forgot the squares"); }
 
         [Exercise("culling")]
-        public class Hangs : Game { public override void Update(float dTime) { while (true) Thread.Sleep(10); } } // a hang that leaves the CPU to the other tests (IsolationTests has the spinning one)
+        public class Hangs : Game { public override void Update(float dTime) { while (true) Thread.Sleep(10); } } // a hang that leaves the CPU to the other tests (IsolationChecks has the spinning one)
         """;
 
     /// <summary>The class above, checked once per test run (the browser tests open the same pages).</summary>

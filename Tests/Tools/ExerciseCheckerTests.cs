@@ -86,7 +86,7 @@ public class ExerciseCheckerTests
     public void OurOwnSceneThatHangsTimesOut()
     {
         // The references and the gallery render our scenes on a thread of their own with a time limit; a
-        // student's scene never runs that way (IsolationTests).
+        // student's scene never runs that way (IsolationChecks).
         Hanging.Release.Reset();
         try
         {

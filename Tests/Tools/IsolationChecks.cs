@@ -8,14 +8,11 @@ namespace Tests.Tools;
 /// without end, call Environment.Exit, write to a wild address, throw — that exercise fails with the reason, and
 /// every other exercise is graded as if it had run alone. The checker runs in this process; the students' in theirs.
 /// </summary>
-// The two checks wait on processes of their own, so they run side by side.
-[Parallelizable(ParallelScope.Children)]
-[Order(1)] // the longest fixtures of the namespace start first, so the others fill the second thread beside them
-public class IsolationTests
+public static class IsolationChecks
 {
     static readonly IsolationLimits Limits = new(TimeSpan.FromSeconds(3), IsolationLimits.MinMemoryMegabytes);
 
-    static (int ExitCode, string Stdout, string[] Csv) Check(string[] ids, string assembly, Isolation isolation, string name)
+    internal static (int ExitCode, string Stdout, string[] Csv) Check(string[] ids, string assembly, Isolation isolation, string name)
     {
         string report = Path.Combine(TestContext.CurrentContext.WorkDirectory, name);
         var stdout = new StringWriter();
@@ -23,7 +20,7 @@ public class IsolationTests
         return (code, stdout.ToString(), File.ReadAllLines(Path.Combine(report, "summary.csv")));
     }
 
-    static void AssertVerdicts((int ExitCode, string Stdout, string[] Csv) run)
+    internal static void AssertVerdicts((int ExitCode, string Stdout, string[] Csv) run)
     {
         Assert.That(run.ExitCode, Is.EqualTo(1), run.Stdout);
         var rows = run.Csv.Skip(1).Select(l => l.Split(',', 7)).ToDictionary(f => f[0]);
@@ -39,25 +36,35 @@ public class IsolationTests
             }
         });
     }
+}
 
+// Two fixtures, so the two checks (each waiting on processes of its own) can run beside each other and beside the
+// rest; the longest fixtures of the namespace start first, so the others fill the second thread beside them.
+[Order(1)]
+public class IsolationPerExerciseTests
+{
     [Test]
     public void EachWayOfBreakingFailsOnlyItsOwnExerciseAndTheReportIsWritten()
     {
         string assembly = StudentAssemblies.Build("Mixed", StudentAssemblies.MixedSource);
         // The hang comes first: in-process, its abandoned thread went on to break the exercise after it.
         string[] order = ["rotate", "polygon-modes", "polygon-smooth", "culling", "scale-quarter", "box-demo", "matrix-stack", "ortho-aspect"];
-        var run = Check(order, assembly, Isolation.PerExercise, "tools-isolation-per-exercise");
-        AssertVerdicts(run);
+        var run = IsolationChecks.Check(order, assembly, Isolation.PerExercise, "tools-isolation-per-exercise");
+        IsolationChecks.AssertVerdicts(run);
         string line = run.Stdout.Split('\n').Single(l => l.Contains("  ortho-aspect "));
         Assert.That(line, Does.Contain("(in Indexing.Render, Mixed.cs:"), "located at the student's line, not at the list's ThrowHelper");
         Assert.That(run.Stdout.Split('\n').Single(l => l.Contains("  polygon-smooth ")), Does.Contain("Recursing.Deeper"));
     }
+}
 
+[Order(1)]
+public class IsolationPerStudentTests
+{
     [Test]
     public void TheSameVerdictsInReverseOrderWithOneProcessPerStudent()
     {
         string assembly = StudentAssemblies.Build("Mixed", StudentAssemblies.MixedSource);
         var order = StudentAssemblies.MixedVerdicts.Select(v => v.Id).Reverse().ToArray();
-        AssertVerdicts(Check(order, assembly, Isolation.PerStudent, "tools-isolation-per-student"));
+        IsolationChecks.AssertVerdicts(IsolationChecks.Check(order, assembly, Isolation.PerStudent, "tools-isolation-per-student"));
     }
 }
