@@ -53,7 +53,17 @@ public static class ClassRoster
         var rows = new List<StudentRow>();
         foreach (var check in checkedStudents)
         {
-            var (row, lines, warnings) = check.Task.GetAwaiter().GetResult(); // rethrows an EnvironmentError as itself
+            (StudentRow Row, string Lines, string Warnings) result;
+            try { result = check.Task.GetAwaiter().GetResult(); }
+            catch (Exception)
+            {
+                // This machine cannot check anyone (an EnvironmentError): let the other students' checks end, with
+                // their processes, before the error is reported, rethrown as itself.
+                try { Task.WaitAll([.. checkedStudents.Select(c => c.Task)]); }
+                catch (AggregateException) { } // the same error, from the others
+                throw;
+            }
+            var (row, lines, warnings) = result;
             stdout.Write(lines);
             stderr.Write(warnings);
             rows.Add(row);
