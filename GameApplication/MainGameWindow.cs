@@ -5,6 +5,7 @@ using GameFramework.Hosting;
 using GameFramework.Imaging;
 using OpenTK;
 using OpenTK.Graphics;
+using OpenTK.Graphics.OpenGL;
 using OpenTK.Input;
 
 namespace GameApplication;
@@ -85,7 +86,7 @@ public sealed class MainGameWindow : GameWindow
             RenderScene();
             SwapBuffers();
         };
-        Unload += (_, _) => { StopScene(); overlay.Dispose(); comparison?.ReferenceContext?.Dispose(); };
+        Unload += (_, _) => { StopScene(); DeleteStencilTarget(); overlay.Dispose(); comparison?.ReferenceContext?.Dispose(); };
         KeyDown += (_, e) => { keysHeld.Add(e.Key); hostTapped.Add(e.Key); sceneTapped.Add(e.Key); };
         KeyUp += (_, e) => keysHeld.Remove(e.Key);
         KeyPress += (_, e) => typed.Enqueue(e.KeyChar);
@@ -341,11 +342,69 @@ public sealed class MainGameWindow : GameWindow
         DrawOverlay();
     }
 
+    // OpenTK 2.0 asks GLX for a stencil buffer only together with stereo (X11GraphicsMode.SelectFBConfig adds
+    // GLX_STENCIL_SIZE under `if (mode.Stereo)`), so on X11 the window's visual has none. A scene that needs one
+    // (SceneInfo.NeedsStencil) is drawn into a framebuffer object of the window's size with a depth-stencil
+    // renderbuffer and copied to the window: its own GL calls are the same 1.x calls either way, and its frame
+    // equals the offscreen one. The accumulation buffer (motion blur) is the window's own, which an FBO has not.
+    int stencilTarget, stencilColor, stencilDepth, stencilTargetWidth, stencilTargetHeight;
+    bool? windowHasStencil;
+
+    bool DrawsIntoStencilTarget => Scene.NeedsStencil && comparison == null && !(windowHasStencil ??= GL.GetInteger(GetPName.StencilBits) > 0);
+
+    void BindStencilTarget(int w, int h)
+    {
+        if (stencilTarget == 0 || stencilTargetWidth != w || stencilTargetHeight != h)
+        {
+            DeleteStencilTarget();
+            stencilTarget = GL.GenFramebuffer();
+            stencilColor = GL.GenRenderbuffer();
+            stencilDepth = GL.GenRenderbuffer();
+            GL.BindFramebuffer(FramebufferTarget.Framebuffer, stencilTarget);
+            GL.BindRenderbuffer(RenderbufferTarget.Renderbuffer, stencilColor);
+            GL.RenderbufferStorage(RenderbufferTarget.Renderbuffer, RenderbufferStorage.Rgba8, w, h);
+            GL.FramebufferRenderbuffer(FramebufferTarget.Framebuffer, FramebufferAttachment.ColorAttachment0, RenderbufferTarget.Renderbuffer, stencilColor);
+            GL.BindRenderbuffer(RenderbufferTarget.Renderbuffer, stencilDepth);
+            GL.RenderbufferStorage(RenderbufferTarget.Renderbuffer, RenderbufferStorage.Depth24Stencil8, w, h);
+            GL.FramebufferRenderbuffer(FramebufferTarget.Framebuffer, FramebufferAttachment.DepthStencilAttachment, RenderbufferTarget.Renderbuffer, stencilDepth);
+            GL.BindRenderbuffer(RenderbufferTarget.Renderbuffer, 0);
+            var status = GL.CheckFramebufferStatus(FramebufferTarget.Framebuffer);
+            if (status != FramebufferErrorCode.FramebufferComplete)
+                throw new InvalidOperationException($"the window has no stencil buffer and a framebuffer object with one is {status}");
+            (stencilTargetWidth, stencilTargetHeight) = (w, h);
+        }
+        GL.BindFramebuffer(FramebufferTarget.Framebuffer, stencilTarget);
+    }
+
+    /// <summary>Copies the scene's frame from the stencil target to the window and draws to the window again.</summary>
+    void ShowStencilTarget(int w, int h)
+    {
+        GL.BindFramebuffer(FramebufferTarget.ReadFramebuffer, stencilTarget);
+        GL.BindFramebuffer(FramebufferTarget.DrawFramebuffer, 0);
+        GL.BlitFramebuffer(0, 0, w, h, 0, 0, w, h, ClearBufferMask.ColorBufferBit, BlitFramebufferFilter.Nearest);
+        GL.BindFramebuffer(FramebufferTarget.Framebuffer, 0);
+    }
+
+    void DeleteStencilTarget()
+    {
+        if (stencilTarget == 0) return;
+        GL.DeleteFramebuffer(stencilTarget);
+        GL.DeleteRenderbuffer(stencilColor);
+        GL.DeleteRenderbuffer(stencilDepth);
+        stencilTarget = stencilColor = stencilDepth = 0;
+    }
+
     void RenderSceneFrame()
     {
         int w = ClientSize.Width, h = ClientSize.Height;
         var view = comparison?.View ?? CompareView.Student;
-        if (view != CompareView.Reference) RenderChecked(loop!.Driver, Scene.Id);
+        if (DrawsIntoStencilTarget)
+        {
+            BindStencilTarget(w, h);
+            RenderChecked(loop!.Driver, Scene.Id);
+            ShowStencilTarget(w, h);
+        }
+        else if (view != CompareView.Reference) RenderChecked(loop!.Driver, Scene.Id);
         if (view != CompareView.Student)
         {
             var student = view == CompareView.Reference ? null : FrameCapture.Read(w, h);

@@ -19,10 +19,12 @@ namespace GameFramework;
 /// byte-identical pair of goldens of two scenes that no entry explains.</param>
 /// <param name="EveryFrame">The picture depends on state an earlier Render left behind (the lesson of a state
 /// left enabled): hosts render every frame up to a wanted one, as the window does, not only the wanted ones.</param>
+/// <param name="NeedsStencil">The scene draws with the stencil buffer. The offscreen context always has one; a window
+/// whose visual has none draws this scene into a framebuffer object that has one, then shows it.</param>
 public sealed record SceneInfo(
     string Id, string Section, string SectionTitle, string Title, Func<Game> Create, int[] GoldenFrames,
     string Teaches, string Keys = "", bool IsExercise = false, InputScript? Script = null,
-    LessonDifference[]? MustDiffer = null, Twin? SameAs = null, bool EveryFrame = false)
+    LessonDifference[]? MustDiffer = null, Twin? SameAs = null, bool EveryFrame = false, bool NeedsStencil = false)
 {
     public string Chapter => string.Join('.', Section.Split('.').Take(2));
 }

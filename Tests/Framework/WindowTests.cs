@@ -7,13 +7,18 @@ namespace Tests.Framework;
 /// <summary>The real window (GLX under X) must show the same frame as the offscreen host.</summary>
 public class WindowTests
 {
-    // The Sample, an animated scene, a lit one, a textured one with its UI, and particles.
+    // The Sample, an animated scene, a lit one, a textured one with its UI, particles and an edge list.
     [TestCase("primitives-sample", 3)]
     [TestCase("mr-roboto", 42)]
     [TestCase("lighting-scene", 30)]
     [TestCase("textured-planes-ui", 5)]
     [TestCase("snow", 200)]
     [TestCase("outline-silhouette", 90)]
+    // The stencil scenes: the window's visual has no stencil buffer (OpenTK 2.0 asks GLX for one only with stereo),
+    // so the window draws them into a framebuffer object that has one.
+    [TestCase("planar-shadows", 60)]
+    [TestCase("shadow-volumes", 240)]
+    [TestCase("planar-reflection", 60)]
     public void WindowFrameEqualsOffscreenFrame(string sceneId, int frames)
     {
         if (string.IsNullOrEmpty(Environment.GetEnvironmentVariable("DISPLAY")))
