@@ -122,9 +122,16 @@ public class ImageDiffTests
         var e = RandomImage(new Random(7), 800, 600);
         var a = new RgbaImage(800, 600, (byte[])e.Pixels.Clone());
         ImageDiff.Compare(e, a); // JIT and first-use allocations out of the count
-        long before = GC.GetAllocatedBytesForCurrentThread();
-        var result = ImageDiff.Compare(e, a);
-        long allocated = GC.GetAllocatedBytesForCurrentThread() - before;
+        // The least of three compares: the runtime may now and then allocate on this thread for itself (seen once
+        // in a full parallel run); a diff image built for a passing frame would be in every one of them.
+        DiffResult result = null!;
+        long allocated = long.MaxValue;
+        for (int i = 0; i < 3; i++)
+        {
+            long before = GC.GetAllocatedBytesForCurrentThread();
+            result = ImageDiff.Compare(e, a);
+            allocated = Math.Min(allocated, GC.GetAllocatedBytesForCurrentThread() - before);
+        }
         Assert.That(ImageDiff.Passes(result), Is.True);
         // An 800x600 diff image is 1.92 MB; the result record and its lazy are a few hundred bytes.
         Assert.That(allocated, Is.LessThan(4096), "Compare allocated an image for a frame that passes");
