@@ -89,7 +89,9 @@ public static class BenchChart
                 float mid = x + bar / 2;
                 Box(mid - 1, Y(cell.Rates.Max()), mid + 1, Y(cell.Rates.Min()) + 1, (0.1f, 0.1f, 0.1f));
                 string value = BenchCommand.FormatFps(cell.Median);
-                Text(value, mid - value.Length * 3, Y(cell.Rates.Max()) - 11, 1, 0.1f);
+                // A label that does not fit its bar with a gap would run into the next one's: the middle bar's goes a line higher.
+                float lift = value.Length * 6 + 4 > bar && m % 2 == 1 ? 10 : 0;
+                Text(value, mid - value.Length * 3, Y(cell.Rates.Max()) - 11 - lift, 1, 0.1f);
             }
             string size = Triangles(row.Triangles) + " TRIANGLES";
             Text(size, axisLeft + g * group + group / 2 - size.Length * 3, plotBottom + 8, 1, 0.1f);
