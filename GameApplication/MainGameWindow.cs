@@ -169,6 +169,7 @@ public sealed class MainGameWindow : GameWindow
     {
         bool paused = loop?.Paused ?? false, slow = loop?.SlowMotion ?? false; // kept across scene switches
         Activate(reference: false);
+        windowHasStencil ??= GL.GetInteger(GetPName.StencilBits) > 0; // the visual's, fixed for the window's life
         var driver = new SceneDriver(comparison?.Student.Create!() ?? Scene.Create());
         driver.Start(ClientSize.Width, ClientSize.Height);
         loop = new FixedStepLoop(driver) { Paused = paused, SlowMotion = slow };
@@ -350,7 +351,7 @@ public sealed class MainGameWindow : GameWindow
     int stencilTarget, stencilColor, stencilDepth, stencilTargetWidth, stencilTargetHeight;
     bool? windowHasStencil;
 
-    bool DrawsIntoStencilTarget => Scene.NeedsStencil && comparison == null && !(windowHasStencil ??= GL.GetInteger(GetPName.StencilBits) > 0);
+    bool DrawsIntoStencilTarget => Scene.NeedsStencil && comparison == null && windowHasStencil == false;
 
     void BindStencilTarget(int w, int h)
     {
