@@ -12,7 +12,8 @@ public static class StudentAssemblies
     static readonly Dictionary<string, string> Built = [];
 
     /// <summary>Compiles <paramref name="source"/> to <c>&lt;name&gt;.dll</c> in a folder of its own (once per test run) and returns its path.</summary>
-    public static string Build(string name, string source)
+    /// <param name="alsoReferences">Assemblies of the test's folder the student also compiles against (a hostile student referencing GameApplication).</param>
+    public static string Build(string name, string source, params string[] alsoReferences)
     {
         lock (Built)
         {
@@ -22,7 +23,7 @@ public static class StudentAssemblies
             string path = Path.Combine(folder, name + ".dll");
             var references = ((string)AppContext.GetData("TRUSTED_PLATFORM_ASSEMBLIES")!).Split(Path.PathSeparator)
                 .Where(p => Path.GetFileName(p).StartsWith("System.", StringComparison.Ordinal) || Path.GetFileName(p) is "mscorlib.dll" or "netstandard.dll")
-                .Concat(new[] { "GameFramework.dll", "OpenTK.dll", "Math_Implementation.dll" }.Select(f => Path.Combine(AppContext.BaseDirectory, f)))
+                .Concat(new[] { "GameFramework.dll", "OpenTK.dll", "Math_Implementation.dll" }.Concat(alsoReferences).Select(f => Path.Combine(AppContext.BaseDirectory, f)))
                 .Select(p => MetadataReference.CreateFromFile(p));
             var compilation = CSharpCompilation.Create(name,
                 [CSharpSyntaxTree.ParseText(Microsoft.CodeAnalysis.Text.SourceText.From(source, System.Text.Encoding.UTF8), new CSharpParseOptions(LanguageVersion.Latest), path: $"{name}.cs")],
