@@ -423,7 +423,7 @@ public class HostileReachTests
         string classDir = Hostile.NewClass("dots");
         File.Copy(Hostile.Student("dots", null), Path.Combine(classDir, "...dll"));
         var before = Hostile.Outside(Hostile.Folder("dots"));
-        var run = Hostile.Check("dots");
+        var run = Hostile.Check("dots", someoneFails: false);
         Hostile.NothingOutsideOutChanged(run, before);
         Assert.That(run.Roster, Has.Length.EqualTo(3), string.Join('\n', run.Roster));
         Assert.That(Directory.GetDirectories(run.Out).Select(Path.GetFileName).ToList(), Has.Member("alice").And.Count.EqualTo(2), "each student's report in a folder of its own under --out");
@@ -450,7 +450,7 @@ public class HostileReachTests
     {
         string classDir = Hostile.NewClass("formula");
         Hostile.Hand(classDir, "=2+3", Hostile.Student("formula", null));
-        var run = Hostile.Check("formula");
+        var run = Hostile.Check("formula", someoneFails: false);
         Assert.That(run.Roster, Has.Member("'=2+3,1,PASS,"), string.Join('\n', run.Roster));
     }
 
