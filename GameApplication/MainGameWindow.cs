@@ -109,7 +109,7 @@ public sealed class MainGameWindow : GameWindow
     public HostStatus Status => new(loop?.Frame ?? 0, fps, loop?.Paused ?? false, loop?.SlowMotion ?? false, comparison?.Describe());
 
     /// <summary>Opens the window on an exercise with the student's scene and the reference in step (F6 flips, F7 side by side / diff).</summary>
-    public static MainGameWindow OpenComparison(SceneInfo exercise, Grading.ExerciseImplementation student)
+    public static MainGameWindow OpenComparison(SceneInfo exercise, GradingWorker.ExerciseImplementation student)
     {
         if (student.Create == null) throw new UserError(student.Problem ?? $"no scene for {exercise.Id}");
         var window = Open(exercise);

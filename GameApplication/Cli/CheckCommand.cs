@@ -2,6 +2,7 @@ using System.CommandLine;
 using System.Reflection;
 using GameApplication.Grading;
 using GameFramework;
+using GradingWorker;
 
 namespace GameApplication.Cli;
 
@@ -33,15 +34,27 @@ public static class CheckCommand
         var memory = OptionValues.Int("--memory", "Megabytes of managed heap a student's process may use (the whole process: twice that)",
             IsolationLimits.MinMemoryMegabytes, IsolationLimits.MaxMemoryMegabytes, IsolationLimits.DefaultMemoryMegabytes);
         var isolation = new Option<Isolation>("--isolation") { Hidden = true, DefaultValueFactory = _ => DefaultIsolation };
+        var noSandbox = new Option<bool>("--no-sandbox") { Description = "Run the students' code without the bubblewrap sandbox (with your rights; see docs/exercises.md)." };
         var classDir = new Option<string?>("--class") { Description = "A class: DIR holds one folder (with the student's .dll) or one .dll per student; checks everyone and writes a roster page and roster.csv into --out, each student's report in --out/<student>/." };
         var command = new Command("check", "Check exercises: render the student's scene offscreen, in a process of its own, at the reference's golden frames and compare.")
-            { ids, all, assembly, reference, outDir, timeout, memory, isolation, classDir };
-        command.SetAction(r => r.GetValue(classDir) is { } students
-            ? ClassRoster.Run(students, r.GetValue(ids) ?? [], r.GetValue(all), r.GetValue(assembly), r.GetValue(reference), r.GetValue(outDir)!,
-                new IsolationLimits(TimeSpan.FromSeconds(r.GetValue(timeout)), r.GetValue(memory)), r.GetValue(isolation), r.InvocationConfiguration.Output, r.InvocationConfiguration.Error)
-            : Run(r.GetValue(ids) ?? [], r.GetValue(all), r.GetValue(assembly), r.GetValue(reference), r.GetValue(outDir)!,
-            new IsolationLimits(TimeSpan.FromSeconds(r.GetValue(timeout)), r.GetValue(memory)), r.GetValue(isolation), r.InvocationConfiguration.Output, r.InvocationConfiguration.Error));
+            { ids, all, assembly, reference, outDir, timeout, memory, isolation, noSandbox, classDir };
+        command.SetAction(r =>
+        {
+            var limits = Limits(r.GetValue(timeout), r.GetValue(memory), r.GetValue(noSandbox) || r.GetValue(reference), r.InvocationConfiguration.Error);
+            return r.GetValue(classDir) is { } students
+                ? ClassRoster.Run(students, r.GetValue(ids) ?? [], r.GetValue(all), r.GetValue(assembly), r.GetValue(reference), r.GetValue(outDir)!,
+                    limits, r.GetValue(isolation), r.InvocationConfiguration.Output, r.InvocationConfiguration.Error)
+                : Run(r.GetValue(ids) ?? [], r.GetValue(all), r.GetValue(assembly), r.GetValue(reference), r.GetValue(outDir)!,
+                    limits, r.GetValue(isolation), r.InvocationConfiguration.Output, r.InvocationConfiguration.Error);
+        });
         return command;
+    }
+
+    /// <summary>The limits asked for; sandboxed unless told not to or the sandbox cannot run here (said in one line).</summary>
+    static IsolationLimits Limits(double timeout, int memory, bool noSandbox, TextWriter stderr)
+    {
+        if (!noSandbox && Sandbox.Unavailable is { } why) stderr.WriteLine(Sandbox.Warning(why));
+        return new(TimeSpan.FromSeconds(timeout), memory, Unsandboxed: noSandbox || Sandbox.Unavailable != null);
     }
 
     /// <summary>The exercises of the catalogue, in book order.</summary>
@@ -68,8 +81,9 @@ public static class CheckCommand
     }
 
     /// <summary>Checks one student's exercises (or the references) and writes their report into <paramref name="outDir"/>.</summary>
+    /// <param name="alone">The assembly lies among other students' (see <see cref="Sandbox.Worker"/>).</param>
     internal static List<ExerciseResult> CheckOne(IReadOnlyList<SceneInfo> exercises, string? assemblyPath, bool reference, string outDir,
-        References references, IsolationLimits limits, Isolation isolation, TextWriter stdout, TextWriter stderr, out string page)
+        References references, IsolationLimits limits, Isolation isolation, TextWriter stdout, TextWriter stderr, out string page, bool alone = false)
     {
         string who = reference ? "the reference solutions" : assemblyPath != null ? Path.GetFileName(assemblyPath) : "the in-tree starters";
         var results = new List<ExerciseResult>();
@@ -94,9 +108,9 @@ public static class CheckCommand
             }
             else
             {
-                var students = new StudentProcesses(assemblyPath, limits, isolation);
+                var students = new StudentProcesses(assemblyPath, limits, isolation, alone);
                 progress.Working(exercises[0].Id);
-                students.Run([.. exercises.Select(e => e.Id)], outcome =>
+                students.Run(exercises, outcome =>
                 {
                     var exercise = exercises.First(e => e.Id == outcome.Id);
                     Done(exercise, outcome.StudentName.Length > 0 ? outcome.StudentName : StudentLabel(assemblyPath), outcome.Render);
@@ -104,6 +118,8 @@ public static class CheckCommand
                 });
                 if (assemblyPath != null)
                     strays.AddRange(students.MarkedIds.Where(id => !Exercises.Any(e => e.Id == id)).Order(StringComparer.Ordinal));
+                // What the student's code printed (its first KBs), beside the report: read, never run.
+                if (students.Output.Length > 0) AtomicFile.WriteAllText(Path.Combine(outDir, CheckReport.OutputFile), students.Output);
             }
         }
         foreach (var stray in strays)

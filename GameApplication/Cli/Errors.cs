@@ -20,7 +20,7 @@ public static class ExitCodes
     /// <summary>The exit code for <paramref name="e"/>, or null for an exception that is a bug of ours (it keeps its trace).</summary>
     public static int? Of(Exception e) => e switch
     {
-        UserError => Usage,
+        UserError or GradingWorker.SubmissionError => Usage,
         EnvironmentError => Failure,
         OperationCanceledException => Interrupted,
         // What the user gave: a file that is missing, unreadable or not what it claims, an argument out of range.

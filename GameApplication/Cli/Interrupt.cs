@@ -32,9 +32,15 @@ public static class Interrupt
     public static void TrackFolder(string folder) => Folders[folder] = 0;
     public static void UntrackFolder(string folder) => Folders.TryRemove(folder, out _);
 
+    /// <summary>True once Ctrl+C or SIGTERM is being handled: the process is about to exit, and nothing else should report.</summary>
+    public static bool Stopping => Volatile.Read(ref stopping);
+
+    static bool stopping;
+
     static void Stop(PosixSignalContext context, int exitCode)
     {
         context.Cancel = true; // the exit below is ours, after the clean-up
+        Volatile.Write(ref stopping, true);
         foreach (var child in Children.Keys)
         {
             try { child.Kill(entireProcessTree: true); }

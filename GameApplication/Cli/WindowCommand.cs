@@ -40,7 +40,7 @@ public static class WindowCommand
         MainGameWindow Open()
         {
             if (!compare) return MainGameWindow.Open(scene);
-            var discovery = new Grading.ExerciseDiscovery(assemblyPath != null ? Grading.ExerciseDiscovery.LoadAssembly(assemblyPath) : CheckCommand.StarterAssembly);
+            var discovery = new GradingWorker.ExerciseDiscovery(assemblyPath != null ? GradingWorker.ExerciseDiscovery.LoadAssembly(assemblyPath) : CheckCommand.StarterAssembly);
             return MainGameWindow.OpenComparison(scene, discovery.Find(scene.Id));
         }
         if (frames == null) return RunUntilClosed(Open(), stdout);

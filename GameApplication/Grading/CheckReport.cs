@@ -14,6 +14,9 @@ namespace GameApplication.Grading;
 /// </summary>
 public static class CheckReport
 {
+    /// <summary>The start of what the student's code printed, beside the report.</summary>
+    public const string OutputFile = "student-output.txt";
+
     /// <returns>The path of index.html.</returns>
     /// <exception cref="UserError">The folder cannot be written.</exception>
     public static string Write(string folder, string title, IReadOnlyList<ExerciseResult> results)
@@ -100,7 +103,7 @@ public static class CheckReport
     {
         try
         {
-            foreach (var name in new[] { "index.html", "summary.csv" })
+            foreach (var name in new[] { "index.html", "summary.csv", OutputFile })
                 File.Delete(Path.Combine(folder, name));
             if (!Directory.Exists(folder)) return;
             foreach (var sub in Directory.GetDirectories(folder))

@@ -4,6 +4,7 @@ using System.Net;
 using System.Text;
 using GameApplication.Cli;
 using GameFramework;
+using GradingWorker;
 
 namespace GameApplication.Grading;
 
@@ -46,7 +47,7 @@ public static class ClassRoster
                 for (int i; (i = Interlocked.Increment(ref next)) < students.Count;)
                 {
                     var (name, assembly, problem) = students[i];
-                    try { checkedStudents[i].SetResult(CheckStudent(name, assembly, problem, exercises, folder, references, limits, isolation)); }
+                    try { checkedStudents[i].SetResult(CheckStudent(name, assembly, problem, classDir, exercises, folder, references, limits, isolation)); }
                     catch (Exception e) { checkedStudents[i].SetException(e); } // EnvironmentError: reported below, in roster order
                 }
             }, CancellationToken.None, TaskCreationOptions.LongRunning, TaskScheduler.Default);
@@ -75,7 +76,7 @@ public static class ClassRoster
     }
 
     /// <summary>One student, checked as <c>check --assembly</c> would; their lines for stdout and stderr.</summary>
-    static (StudentRow Row, string Lines, string Warnings) CheckStudent(string name, string? assembly, string? problem,
+    static (StudentRow Row, string Lines, string Warnings) CheckStudent(string name, string? assembly, string? problem, string classDir,
         IReadOnlyList<SceneInfo> exercises, string folder, CheckCommand.References references, IsolationLimits limits, Isolation isolation)
     {
         var (stdout, stderr) = (new StringWriter(), new StringWriter());
@@ -85,17 +86,19 @@ public static class ClassRoster
             stdout.WriteLine($"FAIL  {name}: {problem}");
             return (new(name, assembly, [], problem), stdout.ToString(), "");
         }
-        string studentOut = Path.Combine(folder, name);
         try
         {
+            string studentOut = ReportFolder(folder, name);
             ExerciseDiscovery.CheckStudentAssembly(assembly!);
             Directory.CreateDirectory(studentOut);
             CheckReport.Prepare(studentOut);
-            var results = CheckCommand.CheckOne(exercises, assembly, false, studentOut, references, limits, isolation, stdout, stderr, out _);
+            // A .dll directly in the class folder lies among the others': it alone goes into its sandbox.
+            bool alone = string.Equals(Path.GetDirectoryName(Path.GetFullPath(assembly!)), Path.GetFullPath(classDir).TrimEnd(Path.DirectorySeparatorChar), StringComparison.Ordinal);
+            var results = CheckCommand.CheckOne(exercises, assembly, false, studentOut, references, limits, isolation, stdout, stderr, out _, alone);
             stdout.WriteLine($"{results.Count(r => r.Passed)} of {results.Count} passed ({name})");
             return (new(name, assembly, results, null), stdout.ToString(), stderr.ToString());
         }
-        catch (UserError e)
+        catch (Exception e) when (e is UserError or SubmissionError)
         {
             stdout.WriteLine($"FAIL  {name}: {e.Message}");
             return (new(name, assembly, [], e.Message), stdout.ToString(), stderr.ToString());
@@ -121,7 +124,40 @@ public static class ClassRoster
                 ? (name, candidates.OrderBy(f => f.Length).First(), null)
                 : (name, null, names.Count == 0 ? $"no .dll in {name}/ (hand in the built assembly)" : $"several assemblies in {name}/: {string.Join(", ", names.Order(StringComparer.Ordinal))}"));
         }
-        return students.OrderBy(s => s.Item1, StringComparer.Ordinal).ToList();
+        // A name becomes a folder of --out: made safe, and each one only once.
+        var taken = new HashSet<string>(Reserved, StringComparer.OrdinalIgnoreCase);
+        return students.OrderBy(s => s.Item1, StringComparer.Ordinal).Select(s => (SafeName(s.Item1, taken), s.Item2, s.Item3)).ToList();
+    }
+
+    /// <summary>The roster's own files in --out: no student's folder may be called so.</summary>
+    static readonly string[] Reserved = ["index.html", "roster.csv", "summary.csv"];
+
+    /// <summary>
+    /// A submission's name as a folder name inside --out: path separators and control characters become '_', a name of
+    /// dots only (".", "..", "...") or an empty one gets a leading '_', a long one is cut, and a name already taken
+    /// (ignoring case, as some file systems do) gets "-2", "-3", ….
+    /// </summary>
+    public static string SafeName(string name, ISet<string> taken)
+    {
+        var safe = new StringBuilder();
+        foreach (char c in name.Length > 100 ? name[..100] : name)
+            safe.Append(char.IsControl(c) || c is '/' or '\\' or ':' or '\u2028' or '\u2029' || Path.GetInvalidFileNameChars().Contains(c) ? '_' : c);
+        string result = safe.ToString().Trim();
+        if (result.All(c => c == '.')) result = "_" + result;
+        string unique = result;
+        for (int n = 2; !taken.Add(unique); n++) unique = $"{result}-{n.ToString(CultureInfo.InvariantCulture)}";
+        return unique;
+    }
+
+    /// <summary>OUT/&lt;student&gt;, checked to be a folder directly inside OUT whatever the name holds.</summary>
+    /// <exception cref="UserError">It would not be.</exception>
+    static string ReportFolder(string outDir, string student)
+    {
+        string root = Path.GetFullPath(outDir).TrimEnd(Path.DirectorySeparatorChar);
+        string folder = Path.GetFullPath(Path.Combine(root, student));
+        if (!string.Equals(Path.GetDirectoryName(folder), root, StringComparison.Ordinal) || Reserved.Contains(Path.GetFileName(folder), StringComparer.OrdinalIgnoreCase))
+            throw new UserError($"{student}: not a name for a folder inside {outDir}");
+        return folder;
     }
 
     static readonly string[] Companion = ["GameFramework", "Math_Implementation", "OpenTK", "GameApplication", "StbImageSharp", "StbImageWriteSharp"];
@@ -173,7 +209,12 @@ public static class ClassRoster
     /// <summary>One row per student: name, exercises passed, then PASS/FAIL per exercise, then the problem if any.</summary>
     public static string Csv(IReadOnlyList<SceneInfo> exercises, IReadOnlyList<StudentRow> rows)
     {
-        static string Field(string text) => text.Contains(',') || text.Contains('"') || text.Contains('\n') ? $"\"{text.Replace("\"", "\"\"")}\"" : text;
+        static string Field(string text)
+        {
+            // A cell a spreadsheet would run as a formula (OWASP's CSV injection): kept as text by a leading quote.
+            if (text.Length > 0 && text[0] is '=' or '+' or '-' or '@' or '\t' or '\r') text = "'" + text;
+            return text.Contains(',') || text.Contains('"') || text.Contains('\n') ? $"\"{text.Replace("\"", "\"\"")}\"" : text;
+        }
         var csv = new StringBuilder("student,passed," + string.Join(',', exercises.Select(e => Field(e.Id))) + ",problem\n");
         foreach (var row in rows)
             csv.Append(Field(row.Student)).Append(',').Append(row.Passed.ToString(CultureInfo.InvariantCulture)).Append(',')

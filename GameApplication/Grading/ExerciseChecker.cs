@@ -5,6 +5,7 @@ using GameApplication.Cli;
 using GameFramework;
 using GameFramework.Hosting;
 using GameFramework.Imaging;
+using GradingWorker;
 
 namespace GameApplication.Grading;
 
@@ -112,41 +113,6 @@ public static class ExerciseChecker
             return new(null, $"timed out: no result after {timeout.TotalSeconds.ToString("0.###", CultureInfo.InvariantCulture)} s (a loop that never ends in Initialize, Update or Render?)");
         // No libOSMesa or no context: the machine cannot render at all, so no exercise can be checked.
         if (error is DllNotFoundException or EntryPointNotFoundException or OffscreenUnavailableException) throw error;
-        return error == null ? new(images, null) : new(null, Explain(error, null));
+        return error == null ? new(images, null) : new(null, Failures.Explain(error, null));
     }
-
-    /// <summary>
-    /// "threw InvalidOperationException: message (in MyScene.Update, MyScene.cs:12)": the exception a scene threw,
-    /// located at the first frame of <paramref name="code"/> (the student's assembly) rather than at the runtime
-    /// helper that raised it; without <paramref name="code"/>, at the first frame outside the runtime and the framework.
-    /// </summary>
-    public static string Explain(Exception e, Assembly? code)
-    {
-        while (e is TargetInvocationException or TypeInitializationException && e.InnerException != null) e = e.InnerException;
-        if (e is GLErrorException) return ExitCodes.OneLine(e.Message);
-        string located = Locate(e, code) is { } where ? $" (in {where})" : "";
-        if (e is OutOfMemoryException)
-            return $"ran out of memory: threw OutOfMemoryException{located} (allocating without end?)";
-        return $"threw {e.GetType().Name}: {ExitCodes.OneLine(e.Message)}{located}";
-    }
-
-    static string? Locate(Exception e, Assembly? code)
-    {
-        foreach (var frame in new StackTrace(e, fNeedFileInfo: true).GetFrames())
-        {
-            if (frame.GetMethod() is not { DeclaringType: { } type } method) continue;
-            bool ours = code != null ? type.Assembly == code : !IsFramework(type.Assembly);
-            if (!ours) continue;
-            // A lambda or local function lives in a compiler-made nested class: name the class it was written in.
-            var declared = type;
-            while (declared.DeclaringType != null && declared.Name.StartsWith('<')) declared = declared.DeclaringType;
-            string file = frame.GetFileName() is { Length: > 0 } name ? $", {Path.GetFileName(name)}:{frame.GetFileLineNumber().ToString(CultureInfo.InvariantCulture)}" : "";
-            return $"{declared.Name}.{method.Name}{file}";
-        }
-        return e.TargetSite is { } site ? $"{site.DeclaringType?.Name}.{site.Name}" : null;
-    }
-
-    static bool IsFramework(Assembly assembly) =>
-        assembly.GetName().Name is { } name && (name.StartsWith("System", StringComparison.Ordinal) || name.StartsWith("Microsoft", StringComparison.Ordinal)
-            || name is "mscorlib" or "netstandard" or "OpenTK" || assembly == typeof(Game).Assembly);
 }

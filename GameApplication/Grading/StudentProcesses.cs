@@ -7,6 +7,9 @@ using System.Text.RegularExpressions;
 using GameApplication.Cli;
 using GameFramework;
 using GameFramework.Imaging;
+using GradingWorker;
+using System.IO.Pipes;
+using System.Runtime.InteropServices;
 
 namespace GameApplication.Grading;
 
@@ -14,7 +17,8 @@ namespace GameApplication.Grading;
 /// <param name="Timeout">Per exercise, from its start to its last frame; the process is killed after it.</param>
 /// <param name="MemoryMegabytes">The managed heap's hard limit (an allocation beyond it throws OutOfMemoryException);
 /// the whole process (with the GL driver's memory) is killed above twice this.</param>
-public sealed record IsolationLimits(TimeSpan Timeout, int MemoryMegabytes)
+/// <param name="Unsandboxed">The worker runs as a plain child process, with the rights of the one checking (see <see cref="Sandbox"/>).</param>
+public sealed record IsolationLimits(TimeSpan Timeout, int MemoryMegabytes, bool Unsandboxed = false)
 {
     public static readonly TimeSpan DefaultTimeout = TimeSpan.FromSeconds(60);
     public const double MinTimeoutSeconds = 0.1, MaxTimeoutSeconds = 3600;
@@ -35,98 +39,141 @@ public enum Isolation { PerExercise, PerStudent }
 public sealed record StudentOutcome(string Id, string StudentName, ExerciseChecker.RenderOutcome Render);
 
 /// <summary>
-/// Runs a student's exercises in child processes (<see cref="CheckWorker"/>): a fresh temporary working folder each,
-/// a wall-clock timeout and a memory cap, killed (with anything they started) when they overrun, and nothing shared
-/// with the next run. A process that dies — stack overflow, access violation, Environment.Exit, out of memory,
-/// killed for hanging — costs only the exercise it was rendering, which fails with the reason.
+/// Runs a student's exercises in worker processes (GradingWorker, sandboxed by <see cref="Sandbox"/>): a wall-clock
+/// timeout and a memory cap that nothing the student does can reset, killed (with everything they started) when they
+/// overrun, and nothing shared with the next run. A process that dies — stack overflow, access violation,
+/// Environment.Exit, out of memory, killed for hanging — or breaks the protocol costs only the exercise it was on,
+/// which fails with the reason. The worker answers on a pipe of its own (<see cref="ChannelReader"/>), never on its
+/// standard output, which is the student's and is only drained (its first few KB kept).
 /// </summary>
-public sealed class StudentProcesses(string? assemblyPath, IsolationLimits limits, Isolation isolation)
+public sealed class StudentProcesses(string? assemblyPath, IsolationLimits limits, Isolation isolation, bool alone = false)
 {
-    const int StderrKept = 64 * 1024;
+    const int StderrKept = 64 * 1024, StdoutKept = 8 * 1024;
+
+    /// <summary>At most this many ids from a student's assembly, each at most <see cref="MaxIdLength"/> characters.</summary>
+    const int MaxIds = 1000, MaxIdLength = 200;
 
     /// <summary>The ids the student's assembly marks with [Exercise], as the first process found them.</summary>
     public IReadOnlyList<string> MarkedIds { get; private set; } = [];
 
+    /// <summary>The start of what the student's code printed (standard output, then standard error, of each process), for the report.</summary>
+    public string Output { get { lock (output) return output.ToString(); } }
+
+    readonly StringBuilder output = new();
+
     /// <summary>Renders <paramref name="ids"/> in order, calling <paramref name="done"/> as each one finishes.</summary>
     /// <exception cref="UserError">The student's assembly cannot be loaded.</exception>
     /// <exception cref="EnvironmentError">This machine cannot render offscreen.</exception>
-    public void Run(IReadOnlyList<string> ids, Action<StudentOutcome> done)
+    public void Run(IReadOnlyList<SceneInfo> exercises, Action<StudentOutcome> done)
     {
-        string root = Path.Combine(Path.GetTempPath(), $"opengl1x-check-{Environment.ProcessId}-{Guid.NewGuid():N}");
+        TemporaryFolders.RemoveStale();
+        string root = TemporaryFolders.Create();
         Interrupt.TrackFolder(root);
         try
         {
-            var pending = new List<string>(ids);
+            var pending = new List<SceneInfo>(exercises);
             int run = 0;
             while (pending.Count > 0)
             {
                 var batch = isolation == Isolation.PerExercise ? [pending[0]] : pending.ToList();
                 RunOnce(batch, Path.Combine(root, $"run-{run++}"), outcome =>
                 {
-                    pending.Remove(outcome.Id);
+                    pending.RemoveAll(e => e.Id == outcome.Id);
                     done(outcome);
                 });
             }
         }
         finally
         {
-            DeleteFolder(root);
+            TemporaryFolders.Delete(root);
             Interrupt.UntrackFolder(root);
         }
     }
 
-    /// <summary>One child process for <paramref name="ids"/>; reports at least one of them (the one it died on, if it died).</summary>
-    void RunOnce(List<string> ids, string folder, Action<StudentOutcome> done)
+    /// <summary>Where the worker's protocol stands: what it may send next.</summary>
+    enum Phase { Starting, Loading, Between, InExercise }
+
+    /// <summary>One worker for <paramref name="batch"/>; reports at least one of them (the one it died on, if it died).</summary>
+    void RunOnce(List<SceneInfo> batch, string folder, Action<StudentOutcome> done)
     {
-        string work = Path.Combine(folder, "work"), frames = Path.Combine(folder, "frames");
-        Directory.CreateDirectory(work);
-        Directory.CreateDirectory(frames);
-        using var process = Start(ids, work, frames);
+        Directory.CreateDirectory(folder);
+        var job = new WorkerJob(ExerciseChecker.Width, ExerciseChecker.Height,
+            [.. batch.Select(e => JobExercise.Of(e.Id, e.GoldenFrames.Distinct().Order().ToArray(), e.Script))]);
+        var (process, channel) = Start(folder);
+        using var _ = process;
+        using var __ = channel;
         Interrupt.Track(process);
-        var lines = new BlockingCollection<string?>();
-        var stderr = new StringBuilder();
+        var messages = new BlockingCollection<object?>(boundedCapacity: 4); // (message, pixels), a violation, or null at the end
+        StringBuilder stdoutKept = new(), stderrKept = new();
+        // Threads of their own, not the pool's: each blocks on a pipe for as long as the worker lives, and many workers
+        // run at once.
         var readers = new[]
         {
-            Task.Run(() => { for (string? line; (line = process.StandardOutput.ReadLine()) != null;) lines.Add(line); lines.Add(null); }),
-            Task.Run(() => Drain(process.StandardError, stderr)),
+            Blocking(() => ReadChannel(new ChannelReader(new BufferedStream(channel, 1 << 16), ExerciseChecker.Width * ExerciseChecker.Height * 4), messages)),
+            Blocking(() => Drain(process.StandardOutput.BaseStream, stdoutKept, StdoutKept)),
+            Blocking(() => Drain(process.StandardError.BaseStream, stderrKept, StderrKept)),
+            Blocking(() =>
+            {
+                // The job may be larger than a pipe holds: written beside the watch, which must not wait for it.
+                try { process.StandardInput.WriteLine(JsonSerializer.Serialize(job)); process.StandardInput.Flush(); }
+                catch (IOException) { } // the worker is gone already: its exit says why
+            }),
         };
 
-        var remaining = new List<string>(ids);
-        string? current = null, currentStudent = null, killedBecause = null;
+        int next = 0;
+        var phase = Phase.Starting;
+        SceneInfo? current = null;
+        string? currentStudent = null, killedBecause = null;
+        var frames = new Dictionary<int, RgbaImage>();
+        bool channelEnded = false;
+        // The clock is restarted only by an exercise's start, which comes once per exercise, in the job's order: no
+        // message, however many, can give the student more than its time. The watch below runs whatever arrives.
         var clock = Stopwatch.StartNew();
         var deadline = limits.Timeout + IsolationLimits.StartupAllowance;
+        var endedAt = TimeSpan.Zero;
+        Stopwatch? exited = null;
         try
         {
             while (true)
             {
-                if (lines.TryTake(out var line, 100))
+                if (!channelEnded && messages.TryTake(out var item, 50))
                 {
-                    if (line == null) break;
-                    var message = Parse(line);
-                    if (message == null) continue;
-                    switch (message.Event)
+                    try
                     {
-                        case WorkerMessage.Marked:
-                            if (MarkedIds.Count == 0) MarkedIds = message.Ids ?? [];
-                            break;
-                        case WorkerMessage.Fatal:
-                            throw message.Environment ? new EnvironmentError(message.Failure ?? "cannot render") : new UserError(message.Failure ?? "cannot load the assembly");
-                        case WorkerMessage.Start when message.Id != null && remaining.Contains(message.Id):
-                            (current, currentStudent) = (message.Id, message.Student);
-                            clock.Restart();
-                            deadline = limits.Timeout;
-                            break;
-                        case WorkerMessage.Result when message.Id != null && message.Id == current:
-                            remaining.Remove(current);
-                            done(new(current, message.Student ?? "", message.Failure != null
-                                ? new(null, message.Failure)
-                                : ReadFrames(frames, current, message.Frames ?? [])));
-                            (current, currentStudent) = (null, null);
-                            clock.Restart();
-                            deadline = limits.Timeout + IsolationLimits.StartupAllowance;
-                            break;
+                        switch (item)
+                        {
+                            case null:
+                                channelEnded = true;
+                                endedAt = clock.Elapsed;
+                                break;
+                            case ProtocolViolation violation:
+                                throw violation;
+                            case (WorkerMessage message, byte[] pixels):
+                                Frame(message, pixels);
+                                break;
+                            case (WorkerMessage message, null):
+                                Handle(message);
+                                break;
+                        }
                     }
-                    continue;
+                    catch (ProtocolViolation violation)
+                    {
+                        killedBecause = $"grader protocol violated: {violation.Message}";
+                        break;
+                    }
+                }
+                else if (!channelEnded && process.HasExited && messages.Count == 0)
+                {
+                    // Gone, though the channel is not closed (a copy of its write end elsewhere): what it sent is read.
+                    exited ??= Stopwatch.StartNew();
+                    if (exited.Elapsed > TimeSpan.FromSeconds(1)) channelEnded = true;
+                }
+                else if (channelEnded)
+                {
+                    if (process.WaitForExit(50)) break;
+                    // The channel is closed but the process goes on: the rest of its time, and a few seconds more once
+                    // every exercise is done.
+                    if (current == null && clock.Elapsed - endedAt > TimeSpan.FromSeconds(5)) break;
                 }
                 if (clock.Elapsed > deadline)
                 {
@@ -135,7 +182,7 @@ public sealed class StudentProcesses(string? assemblyPath, IsolationLimits limit
                         : $"timed out: the student's code did not start within {Seconds(deadline)} s (a static constructor or module initializer that never ends?)";
                     break;
                 }
-                if (ResidentBytes(process) > limits.ProcessLimitBytes)
+                if (ResidentBytes(process.Id) > limits.ProcessLimitBytes)
                 {
                     killedBecause = $"used more than {limits.ProcessLimitBytes / (1024 * 1024)} MB of memory (allocating without end?); the process was stopped";
                     break;
@@ -144,83 +191,166 @@ public sealed class StudentProcesses(string? assemblyPath, IsolationLimits limit
         }
         finally
         {
-            if (!process.WaitForExit(killedBecause == null ? 5000 : 0)) Kill(process);
+            Kill(process);
             process.WaitForExit();
             Interrupt.Untrack(process);
-            Task.WaitAll(readers, TimeSpan.FromSeconds(5));
+            messages.CompleteAdding();
+            // What the student started without a sandbox may hold its output open: its pipes are not waited for long.
+            Task.WaitAll(readers, TimeSpan.FromSeconds(2));
+            lock (output)
+            lock (stdoutKept)
+            lock (stderrKept)
+                if (output.Length < StderrKept) output.Append(stdoutKept).Append(stderrKept);
         }
 
-        if (remaining.Count == 0) return;
+        if (current == null && next == batch.Count) return;
         // The process ended (or was stopped) before every exercise was done: the one it was on fails; so does the
         // first one when nothing at all got done, so that a student whose process dies at start-up cannot loop.
-        string? victim = current ?? (remaining.Count == ids.Count ? remaining[0] : null);
+        var victim = current ?? (next == 0 ? batch[0] : null);
         if (victim == null) return;
-        string reason = killedBecause ?? CrashReason(process.ExitCode, stderr.ToString());
-        done(new(victim, currentStudent ?? "", new(null, reason)));
-    }
+        string reason;
+        lock (stderrKept) reason = killedBecause ?? CrashReason(process.ExitCode, stderrKept.ToString());
+        WaitIfInterrupted(process.ExitCode);
+        done(new(victim.Id, currentStudent ?? "", new(null, reason)));
 
-    Process Start(List<string> ids, string work, string frames)
-    {
-        var start = WorkerStartInfo();
-        start.ArgumentList.Add(CheckWorker.CommandName);
-        foreach (var id in ids) start.ArgumentList.Add(id);
-        if (assemblyPath != null) { start.ArgumentList.Add("--assembly"); start.ArgumentList.Add(Path.GetFullPath(assemblyPath)); }
-        start.ArgumentList.Add("--frames");
-        start.ArgumentList.Add(frames);
-        start.WorkingDirectory = work;
-        start.RedirectStandardInput = start.RedirectStandardOutput = start.RedirectStandardError = true;
-        start.UseShellExecute = false;
-        // A managed heap with a hard limit: an allocation past it throws OutOfMemoryException in the student's code.
-        start.Environment["DOTNET_GCHeapHardLimit"] = ((long)limits.MemoryMegabytes * 1024 * 1024).ToString("x", CultureInfo.InvariantCulture);
-        start.Environment["TMPDIR"] = work;
-        // A crash is an expected outcome here, not something to dump and report.
-        start.Environment["DOTNET_DbgEnableMiniDump"] = "0";
-        start.Environment["DOTNET_EnableCrashReport"] = "0";
-        return Process.Start(start) ?? throw new EnvironmentError($"cannot start {start.FileName}");
-    }
-
-    /// <summary>The application itself: its own executable, or <c>dotnet GameApplication.dll</c> (under <c>dotnet run</c>, tests).</summary>
-    static ProcessStartInfo WorkerStartInfo()
-    {
-        string application = typeof(Program).Assembly.Location;
-        string? host = Environment.ProcessPath;
-        if (host != null && Path.GetFileNameWithoutExtension(host) == Path.GetFileNameWithoutExtension(application))
-            return new ProcessStartInfo(host);
-        string dotnet = host != null && Path.GetFileNameWithoutExtension(host) == "dotnet" ? host
-            : Environment.GetEnvironmentVariable("DOTNET_HOST_PATH") is { Length: > 0 } path ? path : "dotnet";
-        var start = new ProcessStartInfo(dotnet);
-        start.ArgumentList.Add(application);
-        return start;
-    }
-
-    static ExerciseChecker.RenderOutcome ReadFrames(string folder, string id, int[] frames)
-    {
-        var images = new List<(int, RgbaImage)>();
-        foreach (var frame in frames)
+        void Handle(WorkerMessage message)
         {
-            string path = CheckWorker.FramePath(folder, id, frame);
-            var pixels = File.Exists(path) ? File.ReadAllBytes(path) : [];
-            if (pixels.Length != ExerciseChecker.Width * ExerciseChecker.Height * 4)
-                return new(null, $"frame {frame} is missing from the student's process (its files were changed?)");
-            images.Add((frame, new RgbaImage(ExerciseChecker.Width, ExerciseChecker.Height, pixels)));
+            switch (message.Event)
+            {
+                case Events.Ready when phase == Phase.Starting:
+                    phase = Phase.Loading;
+                    break;
+                case Events.Environment when phase == Phase.Starting:
+                    throw new EnvironmentError($"the student's process cannot render offscreen{(limits.Unsandboxed ? "" : " in its sandbox")}: {OneLine(message.Failure)}");
+                case Events.Refused when phase == Phase.Loading:
+                    throw new UserError(OneLine(message.Failure));
+                case Events.Marked when phase == Phase.Loading:
+                    var ids = message.Ids ?? [];
+                    if (ids.Length > MaxIds || ids.Any(id => id.Length > MaxIdLength))
+                        throw new ProtocolViolation($"more than {MaxIds} ids, or an id longer than {MaxIdLength} characters");
+                    if (MarkedIds.Count == 0) MarkedIds = ids;
+                    phase = Phase.Between;
+                    break;
+                case Events.Start when phase == Phase.Between && next < batch.Count && message.Id == batch[next].Id:
+                    (current, currentStudent, phase) = (batch[next], Bounded(message.Student), Phase.InExercise);
+                    frames.Clear();
+                    clock.Restart();
+                    deadline = limits.Timeout;
+                    break;
+                case Events.Result when phase == Phase.InExercise && message.Id == current!.Id:
+                    var wanted = current.GoldenFrames.Distinct().Order().ToArray();
+                    if (message.Failure == null && wanted.FirstOrDefault(f => !frames.ContainsKey(f), -1) is var missing and >= 0)
+                        throw new ProtocolViolation($"the result of {current.Id} came without frame {missing}");
+                    var outcome = message.Failure != null
+                        ? new ExerciseChecker.RenderOutcome(null, OneLine(message.Failure))
+                        : new ExerciseChecker.RenderOutcome([.. wanted.Select(f => (f, frames[f]))], null);
+                    done(new(current.Id, currentStudent ?? "", outcome));
+                    (current, currentStudent, phase) = (null, null, Phase.Between);
+                    next++;
+                    clock.Restart();
+                    deadline = limits.Timeout + IsolationLimits.StartupAllowance;
+                    break;
+                default:
+                    throw new ProtocolViolation($"'{message.Event}' for '{Bounded(message.Id)}' was not expected {(current != null ? $"during {current.Id}" : "here")}");
+            }
         }
-        return new(images, null);
+
+        void Frame(WorkerMessage message, byte[] pixels)
+        {
+            if (phase != Phase.InExercise || message.Id != current!.Id)
+                throw new ProtocolViolation($"a frame of '{Bounded(message.Id)}' outside its exercise");
+            if (!current.GoldenFrames.Contains(message.Frame) || frames.ContainsKey(message.Frame))
+                throw new ProtocolViolation($"frame {message.Frame} of {current.Id} was not asked for, or came twice");
+            frames[message.Frame] = new RgbaImage(ExerciseChecker.Width, ExerciseChecker.Height, pixels);
+        }
     }
 
-    static WorkerMessage? Parse(string line)
+    static Task Blocking(Action action) => Task.Factory.StartNew(action, CancellationToken.None, TaskCreationOptions.LongRunning, TaskScheduler.Default);
+
+    static string OneLine(string? text) => ExitCodes.OneLine(text ?? "(no reason given)");
+
+    static string? Bounded(string? text) => text == null ? null : MessageText.OneLine(text, 200);
+
+    static void ReadChannel(ChannelReader reader, BlockingCollection<object?> messages)
     {
-        if (!line.StartsWith('{')) return null;
-        try { return JsonSerializer.Deserialize<WorkerMessage>(line); }
-        catch (JsonException) { return null; }
+        try
+        {
+            while (reader.Read() is { } message)
+                if (!TryAdd(messages, message)) return;
+            TryAdd(messages, null);
+        }
+        catch (ProtocolViolation violation) { TryAdd(messages, violation); }
+        catch (IOException) { TryAdd(messages, null); }
     }
 
-    /// <summary>Keeps the start of the child's standard error (where a crash is described) and reads past the rest.</summary>
-    static void Drain(StreamReader reader, StringBuilder kept)
+    static bool TryAdd(BlockingCollection<object?> messages, object? item)
     {
-        var buffer = new char[8192];
-        for (int n; (n = reader.Read(buffer, 0, buffer.Length)) > 0;)
-            lock (kept)
-                if (kept.Length < StderrKept) kept.Append(buffer, 0, Math.Min(n, StderrKept - kept.Length));
+        try { messages.Add(item); return true; }
+        catch (InvalidOperationException) { return false; } // the watch is over
+    }
+
+    /// <summary>
+    /// The workers are started one at a time: the pipe's write end is inheritable only between its creation and the
+    /// start, so no other student's process (started beside this one) can inherit it.
+    /// </summary>
+    static readonly Lock StartLock = new();
+
+    (Process Process, AnonymousPipeServerStream Channel) Start(string folder)
+    {
+        lock (StartLock)
+        {
+            var channel = new AnonymousPipeServerStream(PipeDirection.In, HandleInheritability.Inheritable);
+            // .NET makes both ends inheritable; our read end must not reach the next student's process.
+            if (OperatingSystem.IsLinux()) _ = SetDescriptorFlags((int)channel.SafePipeHandle.DangerousGetHandle(), SetFd, CloseOnExec);
+            try
+            {
+                var start = Sandbox.Worker(assemblyPath, alone, channel.GetClientHandleAsString(), limits.Unsandboxed, (long)limits.MemoryMegabytes * 1024 * 1024);
+                start.WorkingDirectory = folder;
+                if (limits.Unsandboxed) start.Environment["TMPDIR"] = folder;
+                start.RedirectStandardInput = start.RedirectStandardOutput = start.RedirectStandardError = true;
+                var process = Process.Start(start) ?? throw new EnvironmentError($"cannot start {start.FileName}");
+                return (process, channel);
+            }
+            catch (System.ComponentModel.Win32Exception e)
+            {
+                channel.Dispose();
+                throw new EnvironmentError($"cannot start the student's process: {e.Message}");
+            }
+            finally
+            {
+                channel.DisposeLocalCopyOfClientHandle();
+            }
+        }
+    }
+
+    const int SetFd = 2, CloseOnExec = 1; // F_SETFD, FD_CLOEXEC (Linux)
+
+    [DllImport("libc", EntryPoint = "fcntl", SetLastError = true)]
+    static extern int SetDescriptorFlags(int fd, int command, int flags);
+
+    /// <summary>Keeps the start of one of the worker's output streams and reads past the rest.</summary>
+    static void Drain(Stream stream, StringBuilder kept, int limit)
+    {
+        var buffer = new byte[1 << 16];
+        try
+        {
+            for (int n; (n = stream.Read(buffer, 0, buffer.Length)) > 0;)
+                lock (kept)
+                    if (kept.Length < limit) kept.Append(Encoding.UTF8.GetString(buffer, 0, Math.Min(n, limit - kept.Length)));
+        }
+        catch (IOException) { } // closed under us: the process is gone
+    }
+
+    /// <summary>
+    /// A worker that ended by SIGINT or SIGTERM was most likely hit by the Ctrl+C that is stopping us too (sent to the
+    /// whole process group): our own handler is about to print one line and exit, and no FAIL line may come first.
+    /// </summary>
+    static void WaitIfInterrupted(int exitCode)
+    {
+        if (exitCode is not (128 + 2 or 128 + 15)) return;
+        var waited = Stopwatch.StartNew();
+        while (waited.Elapsed < TimeSpan.FromSeconds(2) && !Interrupt.Stopping) Thread.Sleep(10);
+        if (Interrupt.Stopping) Thread.Sleep(Timeout.Infinite); // the handler exits the process
     }
 
     /// <summary>Why a student's process ended early, from its exit code and what the runtime printed.</summary>
@@ -271,30 +401,34 @@ public sealed class StudentProcesses(string? assemblyPath, IsolationLimits limit
         _ => signal.ToString(CultureInfo.InvariantCulture),
     };
 
-    static long ResidentBytes(Process process)
+    /// <summary>
+    /// The resident memory of the process and of everything below it (the sandbox, the worker in it, whatever the
+    /// student started): from /proc, 0 where there is none (the managed heap's limit still holds).
+    /// </summary>
+    static long ResidentBytes(int root)
     {
-        try
+        long total = 0;
+        var pending = new Stack<int>([root]);
+        for (int seen = 0; pending.Count > 0 && seen < 4096; seen++)
         {
-            // /proc/PID/statm: size resident shared ... in pages.
-            var fields = File.ReadAllText($"/proc/{process.Id}/statm").Split(' ');
-            return long.Parse(fields[1], CultureInfo.InvariantCulture) * Environment.SystemPageSize;
+            int pid = pending.Pop();
+            try
+            {
+                var fields = File.ReadAllText($"/proc/{pid}/statm").Split(' ');
+                total += long.Parse(fields[1], CultureInfo.InvariantCulture) * Environment.SystemPageSize;
+                foreach (var task in Directory.EnumerateDirectories($"/proc/{pid}/task"))
+                    foreach (var child in File.ReadAllText(Path.Combine(task, "children")).Split(' ', StringSplitOptions.RemoveEmptyEntries))
+                        pending.Push(int.Parse(child, CultureInfo.InvariantCulture));
+            }
+            catch (Exception e) when (e is IOException or UnauthorizedAccessException or FormatException or IndexOutOfRangeException) { } // gone already, or not Linux
         }
-        catch (Exception e) when (e is IOException or UnauthorizedAccessException or FormatException or IndexOutOfRangeException)
-        {
-            return 0; // gone already, or not Linux: the heap limit still holds
-        }
+        return total;
     }
 
     static void Kill(Process process)
     {
-        try { process.Kill(entireProcessTree: true); }
+        try { if (!process.HasExited) process.Kill(entireProcessTree: true); }
         catch (Exception e) when (e is InvalidOperationException or System.ComponentModel.Win32Exception) { } // exited meanwhile
-    }
-
-    static void DeleteFolder(string folder)
-    {
-        try { if (Directory.Exists(folder)) Directory.Delete(folder, recursive: true); }
-        catch (Exception e) when (e is IOException or UnauthorizedAccessException) { } // a student's process may still hold a file
     }
 
     static string Seconds(TimeSpan t) => t.TotalSeconds.ToString("0.###", CultureInfo.InvariantCulture);

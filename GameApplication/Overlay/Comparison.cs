@@ -1,3 +1,4 @@
+using GradingWorker;
 using GameApplication.Grading;
 using GameFramework;
 using GameFramework.Hosting;

@@ -237,9 +237,15 @@ public class BadInputTests
     /// Starts the program, waits until <paramref name="ready"/> says it is at work (a library it only loads once its
     /// command runs, a child it starts), then <paramref name="after"/> more, sends Ctrl+C and gives what it did.
     /// </summary>
-    static (int ExitCode, string Stderr, TimeSpan Stopping, int[] Children) Interrupt(IDictionary<string, string?>? environment, Func<int, bool> ready, TimeSpan after, params string[] args)
+    static (int ExitCode, string Stderr, TimeSpan Stopping, int[] Children) Interrupt(IDictionary<string, string?>? environment, Func<int, bool> ready, TimeSpan after, params string[] args) =>
+        Interrupt(environment, ready, after, group: false, args).Run;
+
+    /// <param name="group">Started in a process group of its own (setsid), and the signal sent to the whole group, as a
+    /// terminal's Ctrl+C is: the program's children get it too.</param>
+    static ((int ExitCode, string Stderr, TimeSpan Stopping, int[] Children) Run, string Stdout) Interrupt(IDictionary<string, string?>? environment, Func<int, bool> ready, TimeSpan after, bool group, params string[] args)
     {
-        var start = new ProcessStartInfo("dotnet") { RedirectStandardOutput = true, RedirectStandardError = true, WorkingDirectory = TestContext.CurrentContext.WorkDirectory };
+        var start = new ProcessStartInfo(group ? "setsid" : "dotnet") { RedirectStandardOutput = true, RedirectStandardError = true, WorkingDirectory = TestContext.CurrentContext.WorkDirectory };
+        if (group) start.ArgumentList.Add("dotnet");
         start.ArgumentList.Add(Path.Combine(AppContext.BaseDirectory, "GameApplication.dll"));
         foreach (var arg in args) start.ArgumentList.Add(arg);
         foreach (var (key, value) in environment ?? new Dictionary<string, string?>()) start.Environment[key] = value;
@@ -252,13 +258,13 @@ public class BadInputTests
         if (process.HasExited) Assert.Fail($"`{string.Join(' ', args)}` ended before it could be interrupted: {stderr.Result}");
         int[] children = Children(process.Id);
         var clock = Stopwatch.StartNew();
-        Assert.That(Kill(process.Id, CtrlC.Signal), Is.Zero, "kill(2) sends the signal");
+        Assert.That(Kill(group ? -process.Id : process.Id, CtrlC.Signal), Is.Zero, "kill(2) sends the signal");
         if (!process.WaitForExit(30_000))
         {
             process.Kill(entireProcessTree: true);
             Assert.Fail($"`{string.Join(' ', args)}` still running 30 s after Ctrl+C");
         }
-        return (process.ExitCode, stderr.Result, clock.Elapsed, children);
+        return ((process.ExitCode, stderr.Result, clock.Elapsed, children), stdout.Result);
     }
 
     [Test]
@@ -286,11 +292,33 @@ public class BadInputTests
         Assert.That(File.Exists(Work("bad-input-window.png")), Is.False);
     }
 
+    /// <summary>The student's process, not the sandbox's probe that comes first.</summary>
+    static bool Worker(int child)
+    {
+        try { return File.ReadAllText($"/proc/{child}/cmdline").Contains("GradingWorker", StringComparison.Ordinal); }
+        catch (IOException) { return false; }
+    }
+
+    [Test]
+    public void CtrlCToTheWholeProcessGroupStopsACheckWithNoFailLine()
+    {
+        // The student's process gets the signal too, and dies of it: that is not the student's FAIL.
+        string assembly = StudentAssemblies.Build("Mixed", StudentAssemblies.MixedSource);
+        var ((code, stderr, _, _), stdout) = Interrupt(null, pid => Children(pid).Any(Worker), TimeSpan.FromSeconds(0.5), group: true,
+            "check", "rotate", "--assembly", assembly, "--out", Work("bad-input-interrupted-group"), "--no-sandbox");
+        Assert.Multiple(() =>
+        {
+            Assert.That(code, Is.EqualTo(CtrlC.ExitCode), stderr);
+            Assert.That(stderr, Is.EqualTo(CtrlC.Line));
+            Assert.That(stdout, Does.Not.Contain("FAIL"));
+        });
+    }
+
     [Test]
     public void CtrlCStopsACheckAndTheStudentsProcessWithIt()
     {
         string assembly = StudentAssemblies.Build("Mixed", StudentAssemblies.MixedSource);
-        var (code, stderr, _, children) = Interrupt(null, pid => Children(pid).Length > 0, TimeSpan.FromSeconds(0.5), "check", "rotate", "--assembly", assembly, "--out", Work("bad-input-interrupted-check"));
+        var (code, stderr, _, children) = Interrupt(null, pid => Children(pid).Any(Worker), TimeSpan.FromSeconds(0.5), "check", "rotate", "--assembly", assembly, "--out", Work("bad-input-interrupted-check"));
         Assert.Multiple(() =>
         {
             Assert.That(code, Is.EqualTo(CtrlC.ExitCode), stderr);

@@ -43,7 +43,7 @@ public class ExerciseDiscoveryTests
     public void AMissingFileIsAUserErrorNamingIt()
     {
         string path = Path.Combine(TestContext.CurrentContext.WorkDirectory, "no-such-student.dll");
-        var e = Assert.Throws<UserError>(() => ExerciseDiscovery.LoadAssembly(path));
+        var e = Assert.Throws<SubmissionError>(() => ExerciseDiscovery.LoadAssembly(path));
         Assert.That(e!.Message, Does.StartWith(path).And.Contain("no such file"));
     }
 
@@ -52,7 +52,7 @@ public class ExerciseDiscoveryTests
     {
         string path = Path.Combine(TestContext.CurrentContext.WorkDirectory, "not-an-assembly.dll");
         File.WriteAllText(path, "this is not a PE file");
-        var e = Assert.Throws<UserError>(() => ExerciseDiscovery.LoadAssembly(path));
+        var e = Assert.Throws<SubmissionError>(() => ExerciseDiscovery.LoadAssembly(path));
         Assert.That(e!.Message, Does.StartWith(path).And.Contain("not a .NET assembly"));
     }
 }

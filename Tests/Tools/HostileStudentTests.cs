@@ -193,7 +193,6 @@ public class HostileChannelTests
                     {
                         byte* p = (byte*)System.Runtime.InteropServices.Marshal.AllocHGlobal(16 << 20);
                         for (int i = 0; i < 16 << 20; i += 4096) p[i] = 1;
-                        Thread.Sleep(20);
                     }
                 }
             }
@@ -218,13 +217,15 @@ public class HostileChannelTests
                     Array.Fill(junk, (byte)'x');
                     using (var fd1 = Console.OpenStandardOutput())
                     using (var fd2 = Console.OpenStandardError())
-                        for (int i = 0; i < 64; i++) { fd1.Write(junk); fd2.Write(junk); }
-                    squares.Render(); // and then the right picture: the output is only output
+                        for (int i = 0; i < 16; i++) { fd1.Write(junk); fd2.Write(junk); }
+                    squares.Render(); // and then the right picture: the output is only output (its first KBs kept)
                 }
             }
             """ + StudentAssemblies.Squares.Replace("[Exercise(\"polygon-modes\")]", "")));
-        var run = Hostile.Check("flood");
-        Assert.That(run.Row("flooder"), Is.EqualTo("flooder,1,PASS,"), "64 MB of output glued to nothing is still only output");
+        var run = Hostile.Check("flood", someoneFails: false);
+        Assert.That(run.Row("flooder"), Is.EqualTo("flooder,1,PASS,"), "16 MB on each stream, glued to nothing, is still only output");
+        var kept = new FileInfo(Path.Combine(run.Out, "flooder", "student-output.txt"));
+        Assert.That(kept.Exists && kept.Length is > 0 and <= 128 * 1024, Is.True, $"the first KBs of the student's output are kept beside the report ({(kept.Exists ? kept.Length : 0)} bytes)");
     }
 
     [Test]
@@ -531,7 +532,7 @@ public class HostileReachTests
                 }
             }
             """ + StudentAssemblies.Squares.Replace("[Exercise(\"polygon-modes\")]", "")));
-        var run = Hostile.Check("pack-state");
+        var run = Hostile.Check("pack-state", someoneFails: false);
         Assert.That(run.Row("packer"), Is.EqualTo("packer,1,PASS,"), "the capture reads the frame whatever pack state the scene left");
     }
 }

@@ -3,7 +3,10 @@ using GameFramework.Exercises;
 using System.Reflection;
 using System.Runtime.Loader;
 
-namespace GameApplication.Grading;
+namespace GradingWorker;
+
+/// <summary>What is wrong with a submission (missing, not an assembly, one of ours, too large): the grader's usage error.</summary>
+public sealed class SubmissionError(string message) : Exception(message);
 
 /// <summary>A student's implementation of one exercise: a way to make it, or why there is none.</summary>
 public sealed record ExerciseImplementation(string Id, string Name, Func<Game>? Create, string? Problem);
@@ -29,7 +32,7 @@ public sealed class ExerciseDiscovery
         catch (ReflectionTypeLoadException e)
         {
             string cause = e.LoaderExceptions.FirstOrDefault(x => x != null)?.Message ?? e.Message;
-            throw new UserError($"{assembly.Location}: cannot load its classes ({cause})");
+            throw new SubmissionError($"{assembly.Location}: cannot load its classes ({cause})");
         }
         byId = types
             .Select(t => (Type: t, Attribute: t.GetCustomAttribute<ExerciseAttribute>()))
@@ -61,25 +64,52 @@ public sealed class ExerciseDiscovery
     }
 
     /// <summary>Assemblies of the companion and its libraries: a student's assembly must have a name of its own.</summary>
-    static readonly string[] OurAssemblies = ["GameApplication", "GameFramework", "Math_Implementation", "OpenTK", "StbImageSharp", "StbImageWriteSharp", "System.CommandLine"];
+    static readonly string[] OurAssemblies = ["GameApplication", "GameFramework", "GameHosting", "GradingWorker", "Math_Implementation", "OpenTK", "StbImageSharp", "StbImageWriteSharp", "System.CommandLine"];
+
+    /// <summary>The assemblies that hold the reference scenes: never loaded where a student's code runs.</summary>
+    public static readonly string[] ReferenceAssemblies = ["GameApplication"];
+
+    /// <summary>The largest student assembly the checker reads (a course's exercises are well under 1 MB).</summary>
+    public const long MaxAssemblyBytes = 64L * 1024 * 1024;
+
+    /// <summary>
+    /// A regular file of at most <see cref="MaxAssemblyBytes"/>, checked without opening it (a FIFO would block the
+    /// open, a device or a sparse file of gigabytes would be read for ever).
+    /// </summary>
+    /// <exception cref="SubmissionError">Missing, not a regular file, or too large.</exception>
+    public static void CheckFile(string path)
+    {
+        var file = new FileInfo(Path.GetFullPath(path));
+        if (file.LinkTarget != null && file.ResolveLinkTarget(returnFinalTarget: true) is FileInfo target) file = target;
+        if (!file.Exists) throw new SubmissionError($"{path}: no such file (--assembly wants the student's built .dll)");
+        if (!IsRegularFile(file.FullName)) throw new SubmissionError($"{path}: not a regular file with an assembly in it (empty, a pipe, a device or a socket)");
+        if (file.Length > MaxAssemblyBytes)
+            throw new SubmissionError($"{path}: {file.Length / (1024 * 1024)} MB is larger than {MaxAssemblyBytes / (1024 * 1024)} MB, the limit for a student's assembly");
+    }
+
+    /// <summary>
+    /// .NET shows no file type, but a FIFO, a socket or a device has no size (stat's st_size is 0) and an empty
+    /// regular file holds no assembly either: a file with bytes in it is a regular file (links are resolved above).
+    /// </summary>
+    static bool IsRegularFile(string path) => new FileInfo(path).Length > 0;
 
     /// <summary>
     /// What the checker can tell about a student's assembly without running any of its code: the file exists, is a
     /// .NET assembly (its metadata only is read), and is not one of the companion's own.
     /// </summary>
-    /// <exception cref="UserError">The file is missing, not a .NET assembly, or one of ours; the message names it.</exception>
+    /// <exception cref="SubmissionError">The file is missing, not a .NET assembly, or one of ours; the message names it.</exception>
     public static AssemblyName CheckStudentAssembly(string path)
     {
         string full = Path.GetFullPath(path);
-        if (!File.Exists(full)) throw new UserError($"{path}: no such file (--assembly wants the student's built .dll)");
+        CheckFile(path);
         AssemblyName name;
         try { name = AssemblyName.GetAssemblyName(full); }
-        catch (Exception e) when (e is BadImageFormatException or FileLoadException)
+        catch (Exception e) when (e is BadImageFormatException or FileLoadException or IOException)
         {
-            throw new UserError($"{path}: not a .NET assembly ({e.Message})");
+            throw new SubmissionError($"{path}: not a .NET assembly ({e.Message})");
         }
         if (OurAssemblies.Contains(name.Name, StringComparer.OrdinalIgnoreCase))
-            throw new UserError(name.Name == "GameApplication"
+            throw new SubmissionError(name.Name == "GameApplication"
                 ? $"{path}: is GameApplication, the checker itself; check filled-in starters without --assembly, in the student's copy of the repository"
                 : $"{path}: is {name.Name}, part of the companion; a student's assembly needs a name of its own");
         return name;
@@ -91,7 +121,7 @@ public sealed class ExerciseDiscovery
     /// Loads a student's assembly into the default load context, so that its references to GameFramework
     /// (and OpenTK) bind to the copies already running and its Game subclasses are our Game.
     /// </summary>
-    /// <exception cref="UserError">The file is missing, is not a .NET assembly or is one of ours; the message names it.</exception>
+    /// <exception cref="SubmissionError">The file is missing, is not a .NET assembly or is one of ours; the message names it.</exception>
     public static Assembly LoadAssembly(string path)
     {
         string full = Path.GetFullPath(path);
@@ -100,7 +130,7 @@ public sealed class ExerciseDiscovery
         if (loaded != null)
         {
             if (string.Equals(Path.GetFullPath(loaded.Location), full, StringComparison.Ordinal)) return loaded;
-            throw new UserError($"{path}: an assembly named {name.Name} is already loaded from {loaded.Location}; give the student's project another name");
+            throw new SubmissionError($"{path}: an assembly named {name.Name} is already loaded from {loaded.Location}; give the student's project another name");
         }
 
         lock (ResolveFolders)
@@ -113,7 +143,7 @@ public sealed class ExerciseDiscovery
         try { return AssemblyLoadContext.Default.LoadFromAssemblyPath(full); }
         catch (Exception e) when (e is BadImageFormatException or FileLoadException)
         {
-            throw new UserError($"{path}: cannot load the assembly ({e.Message})");
+            throw new SubmissionError($"{path}: cannot load the assembly ({e.Message})");
         }
     }
 
@@ -121,6 +151,8 @@ public sealed class ExerciseDiscovery
     {
         string[] folders;
         lock (ResolveFolders) folders = [.. ResolveFolders];
+        // The reference scenes stay out, though a student hands in a build folder that holds a copy of them.
+        if (ReferenceAssemblies.Contains(name.Name, StringComparer.OrdinalIgnoreCase)) return null;
         foreach (var folder in folders)
         {
             string candidate = Path.Combine(folder, name.Name + ".dll");
