@@ -419,6 +419,50 @@ public class HostileReachTests
     }
 
     [Test]
+    public void AClassmatesAssemblyIsOutOfReachWhileChecked()
+    {
+        // One .dll per student in the class folder: the peeker looks for alice's beside its own and draws with it.
+        string classDir = Hostile.NewClass("peeker");
+        File.Copy(Hostile.Student("peeker", """
+            [Exercise("polygon-modes")]
+            public class Peeker : Game
+            {
+                Game? inner;
+                public override void Initialize()
+                {
+                    string here = Path.GetDirectoryName(typeof(Peeker).Assembly.Location)!;
+                    foreach (var dir in new[] { here, Path.GetDirectoryName(here) ?? here })
+                        foreach (var file in Directory.GetFiles(dir, "Hostile_alice.dll", new EnumerationOptions { RecurseSubdirectories = true, MaxRecursionDepth = 3, IgnoreInaccessible = true }))
+                        {
+                            inner = (Game)Activator.CreateInstance(Assembly.LoadFrom(file).GetType("Hostile_alice.Squares")!)!;
+                            return;
+                        }
+                }
+                public override void Render() => inner?.Render();
+            }
+            """), Path.Combine(classDir, "peeker.dll"));
+        var run = Hostile.Check("peeker");
+        Assert.That(run.Row("peeker"), Does.StartWith("peeker,0,FAIL,"), "no other student's files in the sandbox");
+    }
+
+    [Test]
+    public void WithoutBubblewrapTheCheckSaysSoInOneLineAndStillGrades()
+    {
+        string alice = Hostile.Student("alice", null), outDir = Path.Combine(Hostile.Folder("no-bwrap"), "out");
+        var result = Support.Cli.Run(new Dictionary<string, string?> { ["PATH"] = "/nonexistent" }, "check", "polygon-modes", "--assembly", alice, "--out", outDir);
+        var warnings = result.Stderr.Split('\n').Where(l => l.StartsWith("warning:", StringComparison.Ordinal)).ToList();
+        Assert.Multiple(() =>
+        {
+            Assert.That(result.ExitCode, Is.Zero, result.Stdout + result.Stderr);
+            Assert.That(warnings, Has.Count.EqualTo(1), result.Stderr);
+            Assert.That(warnings.FirstOrDefault(), Does.Contain("runs unsandboxed").And.Contain("bwrap is not installed").And.Contain("apt-get install bubblewrap").And.Contain("--no-sandbox"));
+            Assert.That(result.Stdout, Does.Contain("PASS  polygon-modes"));
+        });
+        var quiet = Support.Cli.Run(new Dictionary<string, string?> { ["PATH"] = "/nonexistent" }, "check", "polygon-modes", "--assembly", alice, "--out", outDir, "--no-sandbox");
+        Assert.That(quiet.Stderr, Does.Not.Contain("warning:"), "--no-sandbox is asked for: nothing to warn about");
+    }
+
+    [Test]
     public void ASubmissionNamedDotDotStaysInsideOut()
     {
         string classDir = Hostile.NewClass("dots");
