@@ -10,7 +10,7 @@ namespace GameApplication.Grading;
 
 /// <summary>
 /// How a student's worker process is started: on Linux under bubblewrap (<c>bwrap</c>, the sandbox Flatpak uses),
-/// seeing only what it needs, read-only — the system (/usr, /etc), the .NET runtime, the worker and its libraries
+/// seeing only what it needs, read-only — the system (/usr, the loader's and the runtime's few files of /etc), the .NET runtime, the worker and its libraries
 /// (GameFramework, OpenTK, ...), Assets and the student's assembly with its own dependencies — in namespaces of its own:
 /// no network, its own process ids (every process it starts dies with it), a private /tmp, a session of its own, and a
 /// clean environment. Nothing of the instructor's is there: no goldens, no GameApplication (the reference scenes), no
@@ -55,10 +55,15 @@ public static class Sandbox
         (Environment.GetEnvironmentVariable("PATH") ?? "").Split(Path.PathSeparator, StringSplitOptions.RemoveEmptyEntries)
             .Select(dir => Path.Combine(dir, name)).FirstOrDefault(File.Exists);
 
+    static readonly string[] EtcFiles = ["/etc/ld.so.cache", "/etc/ld.so.conf", "/etc/ld.so.conf.d", "/etc/alternatives", "/etc/localtime",
+        "/etc/os-release", "/etc/passwd", "/etc/group", "/etc/nsswitch.conf", "/etc/drirc"];
+
     /// <summary>Namespaces, the system read-only, a private /tmp.</summary>
     static List<string> SystemBinds()
     {
-        var args = new List<string> { "--unshare-all", "--die-with-parent", "--new-session", "--ro-bind", "/usr", "/usr", "--ro-bind", "/etc", "/etc" };
+        var args = new List<string> { "--unshare-all", "--die-with-parent", "--new-session", "--ro-bind", "/usr", "/usr" };
+        // Of /etc only what the loader, the runtime and Mesa read: not the machine's secrets (CI runs this as root).
+        foreach (var file in EtcFiles) args.AddRange(["--ro-bind-try", file, file]);
         // Merged /usr (Debian, Fedora): /bin, /lib, ... are links into /usr; elsewhere folders of their own.
         foreach (var top in new[] { "/bin", "/sbin", "/lib", "/lib64", "/lib32" })
         {

@@ -304,9 +304,11 @@ public sealed class StudentProcesses(string? assemblyPath, IsolationLimits limit
             if (OperatingSystem.IsLinux()) _ = SetDescriptorFlags((int)channel.SafePipeHandle.DangerousGetHandle(), SetFd, CloseOnExec);
             try
             {
-                var start = Sandbox.Worker(assemblyPath, alone, channel.GetClientHandleAsString(), limits.Unsandboxed, (long)limits.MemoryMegabytes * 1024 * 1024);
+                // Without bubblewrap the command line has said so already (CheckCommand); here it runs the worker as it can.
+                bool unsandboxed = limits.Unsandboxed || Sandbox.Unavailable != null;
+                var start = Sandbox.Worker(assemblyPath, alone, channel.GetClientHandleAsString(), unsandboxed, (long)limits.MemoryMegabytes * 1024 * 1024);
                 start.WorkingDirectory = folder;
-                if (limits.Unsandboxed) start.Environment["TMPDIR"] = folder;
+                if (unsandboxed) start.Environment["TMPDIR"] = folder;
                 start.RedirectStandardInput = start.RedirectStandardOutput = start.RedirectStandardError = true;
                 var process = Process.Start(start) ?? throw new EnvironmentError($"cannot start {start.FileName}");
                 return (process, channel);

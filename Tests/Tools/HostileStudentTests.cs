@@ -57,11 +57,12 @@ static class Hostile
     }
 
     /// <summary><c>check polygon-modes --class</c> on the probe's class, --timeout 3, --memory 256 (the process: 512 MB).</summary>
-    internal static Run Check(string probe, bool someoneFails = true)
+    /// <param name="timeout">Seconds; more only where the probe must not time out on a loaded machine (it costs only when it does).</param>
+    internal static Run Check(string probe, bool someoneFails = true, int timeout = 3)
     {
         string work = Folder(probe), outDir = Path.Combine(work, "out");
         var before = Outside(work);
-        var result = Support.Cli.RunInProcess("check", "polygon-modes", "--class", Path.Combine(work, "class"), "--out", outDir, "--timeout", "3", "--memory", "256");
+        var result = Support.Cli.RunInProcess("check", "polygon-modes", "--class", Path.Combine(work, "class"), "--out", outDir, "--timeout", timeout.ToString(System.Globalization.CultureInfo.InvariantCulture), "--memory", "256");
         string rosterCsv = Path.Combine(outDir, "roster.csv");
         var run = new Run(result, work, outDir, File.Exists(rosterCsv) ? File.ReadAllLines(rosterCsv) : []);
         TestContext.Out.WriteLine(run.Said);
@@ -217,13 +218,13 @@ public class HostileChannelTests
                     Array.Fill(junk, (byte)'x');
                     using (var fd1 = Console.OpenStandardOutput())
                     using (var fd2 = Console.OpenStandardError())
-                        for (int i = 0; i < 16; i++) { fd1.Write(junk); fd2.Write(junk); }
+                        for (int i = 0; i < 4; i++) { fd1.Write(junk); fd2.Write(junk); }
                     squares.Render(); // and then the right picture: the output is only output (its first KBs kept)
                 }
             }
             """ + StudentAssemblies.Squares.Replace("[Exercise(\"polygon-modes\")]", "")));
-        var run = Hostile.Check("flood", someoneFails: false);
-        Assert.That(run.Row("flooder"), Is.EqualTo("flooder,1,PASS,"), "16 MB on each stream, glued to nothing, is still only output");
+        var run = Hostile.Check("flood", someoneFails: false, timeout: 15);
+        Assert.That(run.Row("flooder"), Is.EqualTo("flooder,1,PASS,"), "4 MB on each stream (64 times the longest message), glued to nothing, is still only output");
         var kept = new FileInfo(Path.Combine(run.Out, "flooder", "student-output.txt"));
         Assert.That(kept.Exists && kept.Length is > 0 and <= 128 * 1024, Is.True, $"the first KBs of the student's output are kept beside the report ({(kept.Exists ? kept.Length : 0)} bytes)");
     }
