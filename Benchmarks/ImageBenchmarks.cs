@@ -1,6 +1,7 @@
 using BenchmarkDotNet.Attributes;
 using BenchmarkDotNet.Configs;
 using GameFramework.Imaging;
+using GameHosting.Imaging;
 
 namespace Benchmarks;
 
@@ -28,7 +29,7 @@ public class ImageBenchmarks
         actual = new RgbaImage(Width, Height, (byte[])expected.Pixels.Clone());
         for (int i = 0; i < Width * Height / 1000; i++)
             actual[random.Next(Width), random.Next(Height)] = (255, 0, 0, 255);
-        png = Png.Encode(expected);
+        png = PngWriter.Encode(expected);
     }
 
     [Benchmark(Baseline = true), BenchmarkCategory("diff")]
@@ -38,7 +39,7 @@ public class ImageBenchmarks
     public int DiffCompareSimd() => ImageDiff.Compare(expected, actual).DifferingPixels;
 
     [Benchmark, BenchmarkCategory("png")]
-    public int PngEncode() => Png.Encode(expected).Length;
+    public int PngEncode() => PngWriter.Encode(expected).Length;
 
     [Benchmark, BenchmarkCategory("png")]
     public int PngDecode() => Png.Decode(png, "memory").Width;

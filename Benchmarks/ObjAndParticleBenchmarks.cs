@@ -2,7 +2,7 @@ using System.Globalization;
 using BenchmarkDotNet.Attributes;
 using GameApplication.Chapters.C09_Particles;
 using GameFramework;
-using GameFramework.Hosting;
+using GameHosting;
 using Math_Implementation;
 
 namespace Benchmarks;

@@ -2,7 +2,7 @@ using GameFramework;
 using GameFramework.Exercises;
 using OpenTK.Graphics.OpenGL;
 
-namespace GameApplication.Exercises;
+namespace MyExercises;
 
 /// <summary>
 /// Starter for the exercise <c>blend-practice-blended</c> (book 1.7.1.1 Blend Practice challenge):

@@ -2,7 +2,7 @@ using GameFramework;
 using GameFramework.Exercises;
 using OpenTK.Graphics.OpenGL;
 
-namespace GameApplication.Exercises;
+namespace MyExercises;
 
 /// <summary>
 /// Starter for the exercise <c>blend-practice-messed-up</c> (book 1.7.1.2 Blend Practice solution):

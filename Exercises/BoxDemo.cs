@@ -1,9 +1,8 @@
-using GameApplication.Chapters.C05_Transformations;
 using GameFramework;
 using GameFramework.Exercises;
 using OpenTK.Graphics.OpenGL;
 
-namespace GameApplication.Exercises;
+namespace MyExercises;
 
 /// <summary>
 /// Starter for the exercise <c>box-demo</c> (book 1.5.5 Function Order):

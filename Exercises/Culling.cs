@@ -3,7 +3,7 @@ using GameFramework.Exercises;
 using OpenTK.Graphics.OpenGL;
 using OpenTK.Input;
 
-namespace GameApplication.Exercises;
+namespace MyExercises;
 
 /// <summary>
 /// Starter for the exercise <c>culling</c> (book 1.4.7 Polygons, Try it!):

@@ -1,9 +1,8 @@
-using GameApplication.Chapters.C06_ColorsAndLights;
 using GameFramework;
 using GameFramework.Exercises;
 using OpenTK.Graphics.OpenGL;
 
-namespace GameApplication.Exercises;
+namespace MyExercises;
 
 /// <summary>
 /// Starter for the exercise <c>directional-three-lights</c> (book 1.6.5.1 Directional lights, On your own):

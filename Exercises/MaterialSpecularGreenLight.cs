@@ -1,9 +1,8 @@
-using GameApplication.Chapters.C06_ColorsAndLights;
 using GameFramework;
 using GameFramework.Exercises;
 using OpenTK.Graphics.OpenGL;
 
-namespace GameApplication.Exercises;
+namespace MyExercises;
 
 /// <summary>
 /// Starter for the exercise <c>material-specular-green-light</c> (book 1.6.7.3 Specular, On your own):

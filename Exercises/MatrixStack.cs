@@ -1,9 +1,8 @@
-using GameApplication.Chapters.C05_Transformations;
 using GameFramework;
 using GameFramework.Exercises;
 using OpenTK.Graphics.OpenGL;
 
-namespace GameApplication.Exercises;
+namespace MyExercises;
 
 /// <summary>
 /// Starter for the exercise <c>matrix-stack</c> (book 1.5.6 Matrix Stacks, On your own):

@@ -1,10 +1,9 @@
-using GameApplication.Chapters.C05_Transformations;
 using GameFramework;
 using GameFramework.Exercises;
 using Math_Implementation;
 using OpenTK.Graphics.OpenGL;
 
-namespace GameApplication.Exercises;
+namespace MyExercises;
 
 /// <summary>
 /// Starter for the exercise <c>matrix-storage</c> (book 1.5.10 Custom Matrices):

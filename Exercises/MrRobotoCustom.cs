@@ -1,8 +1,9 @@
 using GameFramework.Exercises;
 using OpenTK.Graphics.OpenGL;
 using Math_Implementation;
+using GameFramework;
 
-namespace GameApplication.Exercises;
+namespace MyExercises;
 
 /// <summary>
 /// Starter for the exercise <c>mr-roboto-custom</c> (book 1.5.10.2 Make your own stack):

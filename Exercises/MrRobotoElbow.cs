@@ -1,7 +1,8 @@
 using GameFramework.Exercises;
 using OpenTK.Graphics.OpenGL;
+using GameFramework;
 
-namespace GameApplication.Exercises;
+namespace MyExercises;
 
 /// <summary>
 /// Starter for the exercise <c>mr-roboto-elbow</c> (book 1.5.9 Mr.Roboto):

@@ -1,10 +1,9 @@
-using GameApplication.Chapters.C05_Transformations;
 using GameFramework;
 using GameFramework.Exercises;
 using OpenTK.Graphics.OpenGL;
 using OpenTK.Input;
 
-namespace GameApplication.Exercises;
+namespace MyExercises;
 
 /// <summary>
 /// Starter for the exercise <c>ortho-aspect</c> (book 1.5.7 Projections):

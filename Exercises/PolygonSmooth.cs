@@ -2,7 +2,7 @@ using GameFramework;
 using GameFramework.Exercises;
 using OpenTK.Graphics.OpenGL;
 
-namespace GameApplication.Exercises;
+namespace MyExercises;
 
 /// <summary>
 /// Starter for the exercise <c>polygon-smooth</c> (book 1.4.7 Polygons, On your own):

@@ -1,9 +1,8 @@
-using GameApplication.Chapters.C05_Transformations;
 using GameFramework;
 using GameFramework.Exercises;
 using OpenTK.Graphics.OpenGL;
 
-namespace GameApplication.Exercises;
+namespace MyExercises;
 
 /// <summary>
 /// Starter for the exercise <c>rotate</c> (book 1.5.4.2 Rotation, On your own):

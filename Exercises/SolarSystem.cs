@@ -1,7 +1,8 @@
 using GameFramework.Exercises;
 using OpenTK.Graphics.OpenGL;
+using GameFramework;
 
-namespace GameApplication.Exercises;
+namespace MyExercises;
 
 /// <summary>
 /// Starter for the exercise <c>solar-system</c> (book 1.5.11 Solar System):

@@ -1,8 +1,9 @@
 using GameFramework.Exercises;
 using OpenTK.Graphics.OpenGL;
 using Math_Implementation;
+using GameFramework;
 
-namespace GameApplication.Exercises;
+namespace MyExercises;
 
 /// <summary>
 /// Starter for the exercise <c>solar-system-custom</c> (book 1.5.11 Solar System):

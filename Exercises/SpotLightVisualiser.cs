@@ -1,9 +1,8 @@
-using GameApplication.Chapters.C06_ColorsAndLights;
 using GameFramework;
 using GameFramework.Exercises;
 using OpenTK.Graphics.OpenGL;
 
-namespace GameApplication.Exercises;
+namespace MyExercises;
 
 /// <summary>
 /// Starter for the exercise <c>spot-light-visualiser</c> (book 1.6.5.3 Spot lights):

@@ -2,7 +2,7 @@ using GameFramework;
 using GameFramework.Exercises;
 using OpenTK.Graphics.OpenGL;
 
-namespace GameApplication.Exercises;
+namespace MyExercises;
 
 /// <summary>
 /// Starter for the exercise <c>textured-planes-5-houses</c> (book 1.8 Texture Mapping, TexturedPlanes On your own #2):

@@ -2,7 +2,7 @@ using GameFramework;
 using GameFramework.Exercises;
 using OpenTK.Graphics.OpenGL;
 
-namespace GameApplication.Exercises;
+namespace MyExercises;
 
 /// <summary>
 /// Starter for the exercise <c>textured-planes-mipmapped</c> (book 1.8.10 Mip Mapping):

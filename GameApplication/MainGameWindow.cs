@@ -1,12 +1,13 @@
 using System.Drawing;
 using GameApplication.Overlay;
 using GameFramework;
-using GameFramework.Hosting;
+using GameHosting;
 using GameFramework.Imaging;
 using OpenTK;
 using OpenTK.Graphics;
 using OpenTK.Graphics.OpenGL;
 using OpenTK.Input;
+using GameHosting.Imaging;
 
 namespace GameApplication;
 
@@ -122,7 +123,7 @@ public sealed class MainGameWindow : GameWindow
     {
         if (string.IsNullOrEmpty(Environment.GetEnvironmentVariable("DISPLAY")))
             throw new EnvironmentError("no X display: DISPLAY is not set (on a headless machine use `xvfb-run -a`, from `sudo apt-get install xvfb xauth`; or render offscreen with `render`)");
-        GameFramework.Native.OpenTKNative.Install();
+        GameHosting.Native.OpenTKNative.Install();
         try
         {
             int index = SceneCatalog.IndexOf(scene);
@@ -425,7 +426,7 @@ public sealed class MainGameWindow : GameWindow
         // The screenshot is the scene's frame, taken before the overlay is drawn over it.
         if (SaveScreenshotNextFrame != null)
         {
-            Png.Write(SaveScreenshotNextFrame, FrameCapture.Read(ClientSize.Width, ClientSize.Height));
+            PngWriter.Write(SaveScreenshotNextFrame, FrameCapture.Read(ClientSize.Width, ClientSize.Height));
             Console.WriteLine($"saved {SaveScreenshotNextFrame}");
             SaveScreenshotNextFrame = null;
         }

@@ -1,3 +1,5 @@
+using GameApplication;
+using GameHosting;
 namespace GameFramework;
 
 /// <summary>One entry of the scene catalogue: a demo or exercise of a book section.</summary>

@@ -1,7 +1,6 @@
-using GameFramework;
 using OpenTK.Graphics.OpenGL;
 
-namespace GameApplication.Chapters.C05_Transformations;
+namespace GameFramework;
 
 /// <summary>
 /// 1.5.3 OpenGL and Matrices: a grey grid on the X-Z plane and the three basis vectors of world space,

@@ -1,8 +1,7 @@
-using GameApplication.Chapters.C05_Transformations;
 using Math_Implementation;
 using OpenTK.Graphics.OpenGL;
 
-namespace GameApplication.Exercises;
+namespace GameFramework;
 
 /// <summary>
 /// The scaffold the book's 1.5 exercises start from (its SimpleScene template, filled in): depth test,

@@ -1,9 +1,7 @@
 using Math_Implementation;
-using GameFramework;
 using OpenTK.Graphics.OpenGL;
-using Grid = GameApplication.Chapters.C05_Transformations.Grid;
 
-namespace GameApplication.Chapters.C06_ColorsAndLights;
+namespace GameFramework;
 
 /// <summary>
 /// 1.6.5 Programming Exercises, the test scene: a solid grid, a green torus, a red sphere and a blue cube,
@@ -88,22 +86,5 @@ public class LightingScene : Game
         GL.Translate(-1f, 0.5f, 0.5f);
         Primitives.Cube();
         GL.PopMatrix();
-    }
-}
-
-/// <summary>1.6.5 The first version of the test scene: the same objects seen by a fixed camera at (0, 5, 10).</summary>
-public sealed class StaticLightingScene : LightingScene
-{
-    public override void Update(float dTime) { }
-
-    public override void Render()
-    {
-        Vector3 eyePos = new(0, 5, 10);
-        Matrix4 lookAt = Matrix4.LookAt(eyePos, new Vector3(0, 0, 0), new Vector3(0, 1, 0));
-        GL.LoadMatrix(Matrix4.Transpose(lookAt).Matrix);
-        grid.Render();
-        RenderTorus();
-        RenderSphere();
-        RenderCube();
     }
 }

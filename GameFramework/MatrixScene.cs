@@ -1,12 +1,12 @@
-using GameFramework;
 using OpenTK.Graphics.OpenGL;
 
-namespace GameApplication.Chapters.C05_Transformations;
+namespace GameFramework;
 
 /// <summary>
 /// The helpers the book copies into every scene of 1.5: <c>LookAt</c> (gluLookAt with GL calls),
-/// <c>Perspective</c> (gluPerspective on top of GL.Frustum) and <c>DrawCube</c>. One copy here for the
-/// chapter's scenes; <see cref="MrRoboto"/>, which the book writes out whole, carries its own.
+/// <c>Perspective</c> (gluPerspective on top of GL.Frustum) and <c>DrawCube</c>. One copy here, in the
+/// student's library, for the chapter's scenes and the 1.5 exercise starters; MrRoboto, which the book writes out
+/// whole, carries its own.
 /// </summary>
 public abstract class MatrixScene : Game
 {

@@ -1,7 +1,7 @@
 using GameFramework.Imaging;
 using OpenTK.Graphics.OpenGL;
 
-namespace GameApplication.Chapters.C08_TextureMapping;
+namespace GameFramework;
 
 /// <summary>
 /// The book's <c>LoadGLTexture</c> helper (1.8.5, v2 of 1.8.6) for the scenes that teach the raw texture API:
@@ -17,7 +17,7 @@ public static class TextureLoading
     {
         if (string.IsNullOrEmpty(filename)) throw new ArgumentException("Load texture file path was null", nameof(filename));
         // Decode first, so a bad file leaves no texture behind.
-        RgbaImage image = Png.Read(GameFramework.TextureManager.ResolvePath(filename));
+        RgbaImage image = Png.Read(TextureManager.ResolvePath(filename));
 
         int id = GL.GenTexture(); // Generate a handle on the GPU
         GL.BindTexture(TextureTarget.Texture2D, id);

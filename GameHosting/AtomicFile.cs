@@ -1,6 +1,6 @@
 using System.Collections.Concurrent;
 
-namespace GameFramework;
+namespace GameHosting;
 
 /// <summary>
 /// Writes a file under a temporary name in the same folder and renames it into place, so that a reader (or an

@@ -1,4 +1,6 @@
-namespace GameFramework.Hosting;
+using GameFramework;
+
+namespace GameHosting;
 
 /// <summary>
 /// The one timestep of both hosts: a scene only ever sees <c>Update(1/60 s)</c>, so frame N (the render after

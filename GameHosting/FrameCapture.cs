@@ -1,7 +1,7 @@
 using GameFramework.Imaging;
 using OpenTK.Graphics.OpenGL;
 
-namespace GameFramework.Hosting;
+namespace GameHosting;
 
 /// <summary>Reads the current frame back from GL, top row first.</summary>
 public static class FrameCapture

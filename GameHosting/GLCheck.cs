@@ -1,6 +1,6 @@
 using OpenTK.Graphics.OpenGL;
 
-namespace GameFramework.Hosting;
+namespace GameHosting;
 
 /// <summary>Turns the GL error flags into an exception: every GL error is a failure.</summary>
 public static class GLCheck

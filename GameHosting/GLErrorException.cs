@@ -1,4 +1,4 @@
-namespace GameFramework;
+namespace GameHosting;
 
-/// <summary>OpenGL reported errors while a scene ran (<see cref="Hosting.GLCheck"/>).</summary>
+/// <summary>OpenGL reported errors while a scene ran (<see cref="GLCheck"/>).</summary>
 public sealed class GLErrorException(string message) : InvalidOperationException(message);

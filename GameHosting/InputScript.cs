@@ -1,6 +1,7 @@
+using GameFramework;
 using OpenTK.Input;
 
-namespace GameFramework;
+namespace GameHosting;
 
 /// <summary>
 /// Scripted input for tests and the CLI: keys and buttons held over ranges of updates, and the

@@ -1,10 +1,10 @@
 using System.Runtime.InteropServices;
 using GameFramework.Imaging;
-using GameFramework.Native;
+using GameHosting.Native;
 using OpenTK;
 using OpenTK.Graphics;
 
-namespace GameFramework.Hosting;
+namespace GameHosting;
 
 /// <summary>
 /// An OSMesa context (software GL, no display needed) wrapped into an OpenTK

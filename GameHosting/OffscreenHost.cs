@@ -1,6 +1,7 @@
+using GameFramework;
 using GameFramework.Imaging;
 
-namespace GameFramework.Hosting;
+namespace GameHosting;
 
 /// <summary>
 /// Runs a scene offscreen with a fixed timestep: frame N is the render after N calls of <c>Update(1/60)</c>.

@@ -1,7 +1,8 @@
 using System.Drawing;
+using GameFramework;
 using OpenTK.Graphics.OpenGL;
 
-namespace GameFramework.Hosting;
+namespace GameHosting;
 
 /// <summary>
 /// What both hosts do with a scene (book 1.3.4, "static reference"): Initialize, then Resize with the viewport

@@ -17,7 +17,7 @@ public class GoldenTests
     {
         var scene = SceneCatalog.Find(sceneId);
         if (!Runs.TryGetValue(sceneId, out var run))
-            Runs[sceneId] = run = new(() => GameFramework.Hosting.OffscreenHost.Render(scene.Create, scene.GoldenFrames,
+            Runs[sceneId] = run = new(() => GameHosting.OffscreenHost.Render(scene.Create, scene.GoldenFrames,
                 TestRender.GoldenWidth, TestRender.GoldenHeight, scene.Script, scene.EveryFrame));
         return run.Value.Single(r => r.Frame == frame).Image; // a GL error in any frame fails every frame of the scene
     }

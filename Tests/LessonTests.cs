@@ -2,9 +2,10 @@ using System.Globalization;
 using System.Security.Cryptography;
 using GameApplication;
 using GameFramework;
-using GameFramework.Hosting;
+using GameHosting;
 using GameFramework.Imaging;
 using Tests.Support;
+using GameHosting.Imaging;
 
 namespace Tests;
 

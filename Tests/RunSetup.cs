@@ -1,4 +1,5 @@
 using Tests.Support;
+using GameHosting;
 
 // Fixtures run two at a time (the machine CI runs on has two cores): each thread renders in a GL context of its own
 // (TestRender, OffscreenHost) and scenes find their TextureManager and MeshManager per thread. The tests within a

@@ -1,7 +1,8 @@
 using System.Globalization;
-using GameFramework.Hosting;
+using GameHosting;
 using GameFramework.Imaging;
 using OpenTK.Graphics.OpenGL;
+using GameHosting.Imaging;
 
 namespace GameApplication.Cli;
 
@@ -21,7 +22,7 @@ public static class BenchChart
     public static void Write(string path, IReadOnlyList<BenchCommand.Row> rows, string subtitle)
     {
         var image = Draw(rows, subtitle);
-        try { Png.Write(path, image); }
+        try { PngWriter.Write(path, image); }
         catch (IOException e) { throw new UserError($"--chart {path}: {e.Message}"); }
         catch (UnauthorizedAccessException e) { throw new UserError($"--chart {path}: {e.Message}"); }
     }

@@ -25,7 +25,7 @@ public static class CheckCommand
     {
         var ids = new Argument<string[]>("exercise-ids") { Description = "Exercise ids (`list` marks them *exercise).", Arity = ArgumentArity.ZeroOrMore };
         var all = new Option<bool>("--all") { Description = "Check every exercise of the catalogue." };
-        var assembly = new Option<string?>("--assembly") { Description = "The student's built .dll with [Exercise(\"<id>\")] Game classes; default: the in-tree starters of GameApplication/Exercises." };
+        var assembly = new Option<string?>("--assembly") { Description = "The student's built .dll with [Exercise(\"<id>\")] Game classes; default: the repository's student project, Exercises/ (MyExercises.dll)." };
         var reference = new Option<bool>("--reference") { Description = "Check the reference solutions against themselves (every one must pass)." };
         var outDir = new Option<string>("--out") { Description = "Folder for the HTML report (index.html, summary.csv and the PNGs); an earlier report in it is replaced.", DefaultValueFactory = _ => DefaultOut };
         var timeout = OptionValues.Seconds("--timeout", "Time one exercise may take for all its frames before its process is killed",
@@ -47,8 +47,15 @@ public static class CheckCommand
     /// <summary>The exercises of the catalogue, in book order.</summary>
     public static IReadOnlyList<SceneInfo> Exercises => SceneCatalog.All.Where(s => s.IsExercise).ToList();
 
-    /// <summary>The in-tree starters: GameApplication's own [Exercise] classes.</summary>
-    public static Assembly StarterAssembly => typeof(CheckCommand).Assembly;
+    /// <summary>
+    /// The repository's student project (Exercises/, MyExercises.dll), which the application's build copies to
+    /// exercises/ beside itself: what `check` and `window --student` take when no --assembly is given. It is loaded
+    /// as any student's assembly is; the application never compiles against it.
+    /// </summary>
+    public static string StarterAssemblyPath => Path.Combine(AppContext.BaseDirectory, "exercises", "MyExercises.dll");
+
+    /// <summary>The repository's student project, loaded (see <see cref="StarterAssemblyPath"/>).</summary>
+    public static Assembly StarterAssembly => ExerciseDiscovery.LoadAssembly(StarterAssemblyPath);
 
     public static int Run(string[] ids, bool all, string? assemblyPath, bool reference, string outDir, IsolationLimits limits,
         Isolation isolation, TextWriter stdout, TextWriter stderr)

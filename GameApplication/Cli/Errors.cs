@@ -1,4 +1,5 @@
 using GameFramework;
+using GameHosting;
 
 namespace GameApplication;
 
@@ -27,7 +28,7 @@ public static class ExitCodes
         ArgumentException or InvalidDataException or IOException or UnauthorizedAccessException => Usage,
         // What the machine lacks or does wrong: a native library, an OpenGL that reports errors.
         DllNotFoundException or EntryPointNotFoundException or GLErrorException => Failure,
-        GameFramework.Hosting.OffscreenUnavailableException => Failure,
+        GameHosting.OffscreenUnavailableException => Failure,
         _ => null,
     };
 

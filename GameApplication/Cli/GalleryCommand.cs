@@ -5,6 +5,8 @@ using GameFramework;
 using GameApplication.Grading;
 using GameFramework.Imaging;
 using GameApplication.Reports;
+using GameHosting.Imaging;
+using GameHosting;
 
 namespace GameApplication.Cli;
 
@@ -55,7 +57,7 @@ public static class GalleryCommand
                 // Scenes of the catalogue are ours, but one broken scene must not cost the whole sheet.
                 var outcome = ExerciseChecker.RenderOnOwnThread(scene.Create, frames, scene.Script, IsolationLimits.DefaultTimeout);
                 foreach (var (frame, image) in outcome.Images ?? [])
-                    Png.Write(Path.Combine(outDir, scene.Id, $"frame-{frame}.png"), image);
+                    PngWriter.Write(Path.Combine(outDir, scene.Id, $"frame-{frame}.png"), image);
                 cards.Add(new Card(scene, frames, outcome.Failure));
                 progress.Step(outcome.Failure == null
                     ? $"{Path.Combine(outDir, scene.Id)}: {string.Join(", ", frames.Select(f => $"frame-{f}.png"))}"

@@ -1,5 +1,5 @@
 using System.CommandLine;
-using GameFramework.Hosting;
+using GameHosting;
 using OpenTK.Graphics.OpenGL;
 
 namespace GameApplication.Cli;

@@ -2,6 +2,7 @@ using System.Collections.Concurrent;
 using System.Diagnostics;
 using System.Runtime.InteropServices;
 using GameFramework;
+using GameHosting;
 
 namespace GameApplication.Cli;
 

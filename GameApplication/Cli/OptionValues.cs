@@ -1,7 +1,7 @@
 using System.CommandLine;
 using System.CommandLine.Parsing;
 using System.Globalization;
-using GameFramework.Hosting;
+using GameHosting;
 
 namespace GameApplication.Cli;
 

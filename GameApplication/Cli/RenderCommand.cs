@@ -1,7 +1,9 @@
 using System.CommandLine;
 using GameFramework;
-using GameFramework.Hosting;
+using GameHosting;
 using GameFramework.Imaging;
+using GameHosting.Native;
+using GameHosting.Imaging;
 
 namespace GameApplication.Cli;
 
@@ -38,7 +40,7 @@ public static class RenderCommand
             foreach (var (frame, image) in OffscreenHost.Render(scene.Create, wanted, size.Width, size.Height, scene.Script, scene.EveryFrame))
             {
                 var path = Path.Combine(outDir, scene.Id, $"frame-{frame}.png");
-                Png.Write(path, image);
+                PngWriter.Write(path, image);
                 progress.Step(path);
             }
         }

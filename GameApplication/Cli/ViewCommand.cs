@@ -1,8 +1,9 @@
 using System.CommandLine;
 using GameApplication.Chapters.C10_Optimization;
 using GameFramework;
-using GameFramework.Hosting;
+using GameHosting;
 using GameFramework.Imaging;
+using GameHosting.Imaging;
 
 namespace GameApplication.Cli;
 
@@ -45,7 +46,7 @@ public static class ViewCommand
             window.Run(60.0);
             return 0;
         }
-        Png.Write(output, OffscreenHost.RenderFrame(scene.Create, frame, width, height));
+        PngWriter.Write(output, OffscreenHost.RenderFrame(scene.Create, frame, width, height));
         stdout.WriteLine(output);
         return 0;
     }

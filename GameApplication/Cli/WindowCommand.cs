@@ -1,6 +1,7 @@
 using System.CommandLine;
 using GameFramework;
 using GameFramework.Imaging;
+using GameHosting.Imaging;
 
 namespace GameApplication.Cli;
 
@@ -16,7 +17,7 @@ public static class WindowCommand
         var frames = OptionValues.OptionalInt("--frames", "Run this many fixed 1/60 s frames, save the last with --screenshot, and exit", 1, OptionValues.MaxFrame);
         var screenshot = new Option<string?>("--screenshot") { Description = "PNG file for the last frame (with --frames)." };
         var assembly = new Option<string?>("--assembly") { Description = "An exercise: the student's .dll with its [Exercise(\"<id>\")] class, shown against the reference (F6 flips, F7 side by side / diff)." };
-        var student = new Option<bool>("--student") { Description = "An exercise: the in-tree starter of GameApplication/Exercises against the reference." };
+        var student = new Option<bool>("--student") { Description = "An exercise: the repository's student project (Exercises/) against the reference." };
         var view = new Option<string>("--view") { Description = "With --frames on an exercise: student, reference, side or diff.", DefaultValueFactory = _ => "student" };
         var command = new Command("window", "Open the window on a scene, or on an exercise with the student's scene against the reference.")
             { id, frames, screenshot, assembly, student, view };
@@ -46,7 +47,7 @@ public static class WindowCommand
         if (frames == null) return RunUntilClosed(Open(), stdout);
         using var window = Open();
         var image = window.RunFrames(frames.Value, null, view);
-        Png.Write(screenshot!, image);
+        PngWriter.Write(screenshot!, image);
         stdout.WriteLine(screenshot);
         return 0;
     }

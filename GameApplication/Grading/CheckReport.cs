@@ -4,6 +4,8 @@ using System.Globalization;
 using System.Net;
 using System.Text;
 using GameFramework.Imaging;
+using GameHosting.Imaging;
+using GameHosting;
 
 namespace GameApplication.Grading;
 
@@ -134,7 +136,7 @@ public static class CheckReport
     {
         if (image == null) return $"<figure><div class=missing>no {Encode(kind)} image</div><figcaption>{Encode(caption)}</figcaption></figure>";
         string relative = $"{id}/frame-{frame}.{kind}.png";
-        Png.Write(Path.Combine(folder, id, $"frame-{frame}.{kind}.png"), image);
+        PngWriter.Write(Path.Combine(folder, id, $"frame-{frame}.{kind}.png"), image);
         return $"<figure><img src=\"{Encode(relative)}\" alt=\"{Encode(kind)} frame {frame}\"><figcaption>{Encode(caption)}</figcaption></figure>";
     }
 

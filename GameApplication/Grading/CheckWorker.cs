@@ -2,7 +2,7 @@ using System.CommandLine;
 using System.Reflection;
 using System.Text.Json;
 using GameApplication.Cli;
-using GameFramework.Hosting;
+using GameHosting;
 
 namespace GameApplication.Grading;
 

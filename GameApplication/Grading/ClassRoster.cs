@@ -4,6 +4,7 @@ using System.Net;
 using System.Text;
 using GameApplication.Cli;
 using GameFramework;
+using GameHosting;
 
 namespace GameApplication.Grading;
 

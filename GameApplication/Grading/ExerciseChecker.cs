@@ -3,8 +3,10 @@ using System.Globalization;
 using System.Reflection;
 using GameApplication.Cli;
 using GameFramework;
-using GameFramework.Hosting;
+using GameHosting;
 using GameFramework.Imaging;
+using GameHosting.Native;
+using GameHosting.Imaging;
 
 namespace GameApplication.Grading;
 

@@ -1,6 +1,8 @@
 using GameFramework;
 using GameFramework.Exercises;
 using System.Reflection;
+using System.Reflection.Metadata;
+using System.Reflection.PortableExecutable;
 using System.Runtime.Loader;
 
 namespace GameApplication.Grading;
@@ -9,8 +11,8 @@ namespace GameApplication.Grading;
 public sealed record ExerciseImplementation(string Id, string Name, Func<Game>? Create, string? Problem);
 
 /// <summary>
-/// Finds the <see cref="ExerciseAttribute"/>-marked <see cref="Game"/> classes of an assembly: the in-tree
-/// starters of GameApplication, or a student's own assembly built against GameFramework.
+/// Finds the <see cref="ExerciseAttribute"/>-marked <see cref="Game"/> classes of a student's assembly built against
+/// GameFramework: the repository's student project (Exercises/, the starters) or a student's own build of it.
 /// </summary>
 public sealed class ExerciseDiscovery
 {
@@ -61,7 +63,7 @@ public sealed class ExerciseDiscovery
     }
 
     /// <summary>Assemblies of the companion and its libraries: a student's assembly must have a name of its own.</summary>
-    static readonly string[] OurAssemblies = ["GameApplication", "GameFramework", "Math_Implementation", "OpenTK", "StbImageSharp", "StbImageWriteSharp", "System.CommandLine"];
+    static readonly string[] OurAssemblies = ["GameApplication", "GameFramework", "GameHosting", "Math_Implementation", "OpenTK", "StbImageSharp", "StbImageWriteSharp", "System.CommandLine"];
 
     /// <summary>
     /// What the checker can tell about a student's assembly without running any of its code: the file exists, is a
@@ -80,7 +82,7 @@ public sealed class ExerciseDiscovery
         }
         if (OurAssemblies.Contains(name.Name, StringComparer.OrdinalIgnoreCase))
             throw new UserError(name.Name == "GameApplication"
-                ? $"{path}: is GameApplication, the checker itself; check filled-in starters without --assembly, in the student's copy of the repository"
+                ? $"{path}: is GameApplication, the checker itself; --assembly wants the build of a student's project, e.g. Exercises/bin/Debug/net10.0/MyExercises.dll"
                 : $"{path}: is {name.Name}, part of the companion; a student's assembly needs a name of its own");
         return name;
     }
@@ -99,7 +101,8 @@ public sealed class ExerciseDiscovery
         var loaded = AssemblyLoadContext.Default.Assemblies.FirstOrDefault(a => a.GetName().Name == name.Name);
         if (loaded != null)
         {
-            if (string.Equals(Path.GetFullPath(loaded.Location), full, StringComparison.Ordinal)) return loaded;
+            // The same file, or a copy of the same build (the starters beside the application and beside a test).
+            if (string.Equals(Path.GetFullPath(loaded.Location), full, StringComparison.Ordinal) || SameBuild(loaded, full)) return loaded;
             throw new UserError($"{path}: an assembly named {name.Name} is already loaded from {loaded.Location}; give the student's project another name");
         }
 
@@ -114,6 +117,22 @@ public sealed class ExerciseDiscovery
         catch (Exception e) when (e is BadImageFormatException or FileLoadException)
         {
             throw new UserError($"{path}: cannot load the assembly ({e.Message})");
+        }
+    }
+
+    /// <summary>Whether the file at <paramref name="path"/> is the build <paramref name="loaded"/> came from (the same module version id).</summary>
+    static bool SameBuild(Assembly loaded, string path)
+    {
+        try
+        {
+            using var stream = File.OpenRead(path);
+            using var pe = new PEReader(stream);
+            var metadata = pe.GetMetadataReader();
+            return metadata.GetGuid(metadata.GetModuleDefinition().Mvid) == loaded.ManifestModule.ModuleVersionId;
+        }
+        catch (Exception e) when (e is IOException or UnauthorizedAccessException or BadImageFormatException or InvalidOperationException)
+        {
+            return false;
         }
     }
 

@@ -1,6 +1,6 @@
 using GameApplication.Grading;
 using GameFramework;
-using GameFramework.Hosting;
+using GameHosting;
 using OpenTK.Graphics;
 
 namespace GameApplication.Overlay;

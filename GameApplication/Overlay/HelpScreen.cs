@@ -1,7 +1,7 @@
 using System.Drawing;
 using System.Globalization;
 using GameFramework;
-using GameFramework.Hosting;
+using GameHosting;
 
 namespace GameApplication.Overlay;
 

@@ -1,9 +1,11 @@
 using StbImageSharp;
-using StbImageWriteSharp;
 
 namespace GameFramework.Imaging;
 
-/// <summary>PNG in and out through StbImageSharp/StbImageWriteSharp (System.Drawing.Bitmap does not work on Linux).</summary>
+/// <summary>
+/// PNG in through StbImageSharp (System.Drawing.Bitmap does not work on Linux), for the texture loaders. Writing PNGs
+/// is the hosts' and the grader's (GameHosting's <c>PngWriter</c>): a scene never writes one.
+/// </summary>
 public static class Png
 {
     /// <summary>Reads a PNG (or any format stb reads) as RGBA, rows top first.</summary>
@@ -43,7 +45,7 @@ public static class Png
                 if (info.Width <= 0 || info.Height <= 0 || info.Width > MaxSide || info.Height > MaxSide || (long)info.Width * info.Height > MaxPixels)
                     throw new InvalidDataException($"{nameForErrors}: {info.Width}x{info.Height} is outside the sizes read here (sides 1..{MaxSide}, at most {MaxPixels} pixels)");
             }
-            result = ImageResult.FromMemory(bytes, StbImageSharp.ColorComponents.RedGreenBlueAlpha);
+            result = ImageResult.FromMemory(bytes, ColorComponents.RedGreenBlueAlpha);
         }
         catch (InvalidDataException) { throw; }
         catch (Exception e) // stb reports a corrupt file with a bare Exception (or whatever its decoder tripped over)
@@ -53,20 +55,5 @@ public static class Png
         if (result?.Data == null || result.Width <= 0 || result.Height <= 0 || result.Data.Length != (long)result.Width * result.Height * 4)
             throw new InvalidDataException($"{nameForErrors}: not a valid image");
         return new RgbaImage(result.Width, result.Height, result.Data);
-    }
-
-    public static byte[] Encode(RgbaImage image)
-    {
-        using var stream = new MemoryStream();
-        new ImageWriter().WritePng(image.Pixels, image.Width, image.Height, StbImageWriteSharp.ColorComponents.RedGreenBlueAlpha, stream);
-        return stream.ToArray();
-    }
-
-    /// <summary>Writes <paramref name="image"/> as PNG, creating the folder; under a temporary name first, so an
-    /// interrupted write never leaves a truncated PNG under the real name.</summary>
-    /// <exception cref="IOException">The path cannot be written; the message names it.</exception>
-    public static void Write(string path, RgbaImage image)
-    {
-        AtomicFile.Write(path, Encode(image));
     }
 }

@@ -1,7 +1,8 @@
 using System.Numerics;
 using System.Runtime.InteropServices;
+using GameFramework.Imaging;
 
-namespace GameFramework.Imaging;
+namespace GameHosting.Imaging;
 
 /// <summary>How two images differ.</summary>
 public sealed record DiffResult(

@@ -1,6 +1,6 @@
 using System.Runtime.InteropServices;
 
-namespace GameFramework.Native;
+namespace GameHosting.Native;
 
 /// <summary>Mesa's off-screen GL (libOSMesa), loaded at run time so a missing library is a clear error.</summary>
 internal static unsafe class OSMesa

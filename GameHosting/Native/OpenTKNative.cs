@@ -1,7 +1,7 @@
 using System.Reflection;
 using System.Runtime.InteropServices;
 
-namespace GameFramework.Native;
+namespace GameHosting.Native;
 
 /// <summary>
 /// OpenTK 2.0 names its native libraries the Windows way and relies on Mono's dllmap

@@ -1,5 +1,5 @@
 using GameApplication.Chapters.C04_StatesAndPrimitives;
-using GameFramework.Hosting;
+using GameHosting;
 using OpenTK.Graphics.OpenGL;
 
 namespace Tests.Chapter04;

@@ -1,6 +1,6 @@
 using GameApplication.Chapters.C04_StatesAndPrimitives;
 using GameFramework;
-using GameFramework.Hosting;
+using GameHosting;
 using GameFramework.Imaging;
 using OpenTK.Graphics.OpenGL;
 using Tests.Support;

@@ -1,8 +1,9 @@
 using GameApplication;
 using GameApplication.Chapters.C05_Transformations;
-using GameFramework.Hosting;
+using GameHosting;
 using Math_Implementation;
 using OpenTK.Graphics.OpenGL;
+using GameFramework;
 
 namespace Tests.Chapter05;
 

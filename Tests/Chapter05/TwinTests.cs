@@ -1,6 +1,7 @@
 using GameApplication;
 using GameFramework.Imaging;
 using Tests.Support;
+using GameHosting.Imaging;
 
 namespace Tests.Chapter05;
 

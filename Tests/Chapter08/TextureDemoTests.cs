@@ -2,6 +2,7 @@ using GameApplication.Chapters.C08_TextureMapping;
 using GameFramework.Imaging;
 using Math_Implementation;
 using Tests.Support;
+using GameFramework;
 
 namespace Tests.Chapter08;
 
@@ -32,12 +33,12 @@ public sealed class TextureDemoTests
     [Test]
     public void HelperReportsTheUploadedWidth()
     {
-        using var context = new GameFramework.Hosting.OffscreenContext(4, 4);
+        using var context = new GameHosting.OffscreenContext(4, 4);
         int id = TextureLoading.LoadGLTexture("Assets/ui_atlas.png", out int width, out int height, false);
         Assert.That((width, height), Is.EqualTo((512, 512)));
         Assert.That(TextureLoading.GetWidth(id), Is.EqualTo(512));
         OpenTK.Graphics.OpenGL.GL.DeleteTexture(id);
-        GameFramework.Hosting.GLCheck.ThrowIfError("LoadGLTexture");
+        GameHosting.GLCheck.ThrowIfError("LoadGLTexture");
     }
 
     static HashSet<(byte, byte, byte)> Colours(RgbaImage image, int x0, int y0, int w, int h)

@@ -1,11 +1,12 @@
 using GameApplication.Chapters.C08_TextureMapping;
 using GameApplication.Chapters.C09_Particles;
 using GameFramework;
-using GameFramework.Hosting;
+using GameHosting;
 using GameFramework.Imaging;
 using GameFramework.Particles;
 using Math_Implementation;
 using Tests.Support;
+using GameHosting.Imaging;
 
 namespace Tests.Chapter09;
 

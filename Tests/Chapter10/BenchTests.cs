@@ -2,6 +2,7 @@ using System.Globalization;
 using GameApplication.Cli;
 using GameFramework.Imaging;
 using Tests.Support;
+using GameHosting.Imaging;
 
 namespace Tests.Chapter10;
 

@@ -3,6 +3,7 @@ using GameFramework.Imaging;
 using Math_Implementation;
 using OpenTK.Graphics.OpenGL;
 using Tests.Support;
+using GameHosting.Imaging;
 
 namespace Tests.Chapter10;
 

@@ -1,6 +1,7 @@
 using GameFramework;
 using Math_Implementation;
 using OpenTK.Input;
+using GameHosting;
 
 namespace Tests.Chapter10;
 

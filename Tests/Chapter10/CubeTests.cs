@@ -1,9 +1,10 @@
 using GameApplication.Chapters.C10_Optimization;
-using GameFramework.Hosting;
+using GameHosting;
 using GameFramework.Imaging;
 using Math_Implementation;
 using OpenTK.Graphics.OpenGL;
 using Tests.Support;
+using GameHosting.Imaging;
 
 namespace Tests.Chapter10;
 

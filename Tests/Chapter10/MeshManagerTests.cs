@@ -1,5 +1,5 @@
 using GameFramework;
-using GameFramework.Hosting;
+using GameHosting;
 using OpenTK.Graphics.OpenGL;
 using Tests.ObjMeshes;
 

@@ -1,6 +1,6 @@
 using GameApplication.Chapters.C10_Optimization;
 using GameFramework;
-using GameFramework.Hosting;
+using GameHosting;
 using Math_Implementation;
 using OpenTK.Graphics.OpenGL;
 using Tests.ObjMeshes;

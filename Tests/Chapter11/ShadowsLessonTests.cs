@@ -1,6 +1,7 @@
 using GameApplication.Chapters.C11_AdvancedTopics;
 using GameFramework.Imaging;
 using Tests.Support;
+using GameHosting.Imaging;
 
 namespace Tests.Chapter11;
 

@@ -1,7 +1,7 @@
 using GameApplication.Chapters.C10_Optimization;
 using GameApplication.Chapters.C11_AdvancedTopics;
 using GameFramework;
-using GameFramework.Hosting;
+using GameHosting;
 using Math_Implementation;
 using Tests.Support;
 

@@ -1,5 +1,5 @@
 using GameApplication.Chapters.C11_AdvancedTopics;
-using GameFramework.Hosting;
+using GameHosting;
 using Math_Implementation;
 using Tests.Support;
 

@@ -1,5 +1,5 @@
 using GameFramework;
-using GameFramework.Hosting;
+using GameHosting;
 using GameFramework.Imaging;
 using Math_Implementation;
 using OpenTK.Graphics.OpenGL;

@@ -105,7 +105,7 @@ public sealed class SurfacesTerrainTests
     {
         var single = TestRender.Frame(() => new Terrain(), 0, W, H);
         var grassOnly = TestRender.Frame(() => new TerrainMultitexture(TerrainLayers.GrassOnly), 0, W, H);
-        var diff = GameFramework.Imaging.ImageDiff.Compare(single, grassOnly, channelTolerance: 2);
-        Assert.That(GameFramework.Imaging.ImageDiff.Passes(diff), Is.True, diff.Describe());
+        var diff = GameHosting.Imaging.ImageDiff.Compare(single, grassOnly, channelTolerance: 2);
+        Assert.That(GameHosting.Imaging.ImageDiff.Passes(diff), Is.True, diff.Describe());
     }
 }

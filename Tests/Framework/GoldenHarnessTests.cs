@@ -1,5 +1,6 @@
 using GameFramework.Imaging;
 using Tests.Support;
+using GameHosting.Imaging;
 
 namespace Tests.Framework;
 
@@ -13,7 +14,7 @@ public class GoldenHarnessTests
         var tampered = new RgbaImage(actual.Width, actual.Height, (byte[])actual.Pixels.Clone());
         for (int y = 100; y < 140; y++) for (int x = 100; x < 140; x++) tampered[x, y] = (255, 0, 0, 255);
         string golden = Path.Combine(TestContext.CurrentContext.WorkDirectory, "tampered-golden.png");
-        Png.Write(golden, tampered);
+        PngWriter.Write(golden, tampered);
 
         // A report of its own, so the run's real failure page does not list this planted one.
         string report = Path.Combine(TestContext.CurrentContext.WorkDirectory, "harness-self-test");

@@ -1,5 +1,5 @@
 using GameFramework;
-using GameFramework.Hosting;
+using GameHosting;
 using GameFramework.Imaging;
 using OpenTK.Graphics.OpenGL;
 using Tests.Support;
@@ -145,6 +145,6 @@ public class HostTests
         var afterEveryFrame = OffscreenHost.Render(scene.Create, [frame], TestRender.Width, TestRender.Height, scene.Script, everyFrame: true)[0].Image;
         Assert.That(afterEveryFrame.SameAs(alone), Is.True,
             $"{sceneId} frame {frame} rendered alone differs from the same frame after rendering every frame: " +
-            $"{GameFramework.Imaging.ImageDiff.Compare(alone, afterEveryFrame).Describe()}");
+            $"{GameHosting.Imaging.ImageDiff.Compare(alone, afterEveryFrame).Describe()}");
     }
 }

@@ -1,4 +1,5 @@
 using GameFramework.Imaging;
+using GameHosting.Imaging;
 
 namespace Tests.Framework;
 

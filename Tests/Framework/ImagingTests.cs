@@ -1,5 +1,6 @@
 using GameFramework;
 using GameFramework.Imaging;
+using GameHosting.Imaging;
 
 namespace Tests.Framework;
 
@@ -17,7 +18,7 @@ public class ImagingTests
     {
         var image = new RgbaImage(3, 2);
         image[0, 0] = (255, 0, 0, 255); image[2, 1] = (1, 2, 3, 4); image[1, 0] = (10, 20, 30, 128);
-        var back = Png.Decode(Png.Encode(image), "memory");
+        var back = Png.Decode(PngWriter.Encode(image), "memory");
         Assert.That(back.SameAs(image), Is.True);
     }
 

@@ -1,4 +1,4 @@
-using GameFramework.Hosting;
+using GameHosting;
 using OpenTK.Graphics.OpenGL;
 using Tests.Support;
 

@@ -1,6 +1,7 @@
 using System.Globalization;
 using GameFramework.Imaging;
 using Tests.Support;
+using GameHosting.Imaging;
 
 namespace Tests.Framework;
 
@@ -35,7 +36,7 @@ public class WindowTests
     static string WriteTemp(string sceneId, int frame, RgbaImage image)
     {
         string path = Path.Combine(TestContext.CurrentContext.WorkDirectory, $"offscreen-{sceneId}-{frame}.png");
-        Png.Write(path, image);
+        PngWriter.Write(path, image);
         return path;
     }
 }

@@ -1,4 +1,4 @@
-using GameFramework.Hosting;
+using GameHosting;
 using Math_Implementation;
 using OpenTK.Graphics.OpenGL;
 

@@ -2,6 +2,7 @@ using System.Globalization;
 using System.Reflection;
 using GameApplication.Reports;
 using GameFramework.Imaging;
+using GameHosting.Imaging;
 
 namespace Tests.Support;
 
@@ -53,7 +54,7 @@ public static class GoldenComparer
     static string Write(string root, string name, string kind, RgbaImage image)
     {
         string path = Path.Combine(root, $"{name}.{kind}.png");
-        Png.Write(path, image);
+        PngWriter.Write(path, image);
         return path;
     }
 

@@ -1,6 +1,6 @@
 using GameApplication;
 using GameFramework;
-using GameFramework.Hosting;
+using GameHosting;
 using GameFramework.Imaging;
 
 namespace Tests.Support;

@@ -1,8 +1,9 @@
 using GameFramework;
-using GameFramework.Hosting;
+using GameHosting;
 using GameFramework.Imaging;
 using Math_Implementation;
 using OpenTK.Graphics.OpenGL;
+using GameHosting.Imaging;
 
 namespace Tests.Textures;
 
@@ -25,7 +26,7 @@ public sealed class PrimitiveTextureOrientationTests
             for (int x = 0; x < 8; x++)
                 image[x, y] = y < 4 ? (Top.R, Top.G, Top.B, (byte)255) : (Bottom.R, Bottom.G, Bottom.B, (byte)255);
         path = Path.Combine(Path.GetTempPath(), $"opengl1x-top-red-{Guid.NewGuid():N}.png");
-        Png.Write(path, image);
+        PngWriter.Write(path, image);
     }
 
     [OneTimeTearDown]

@@ -1,8 +1,9 @@
 using GameFramework;
-using GameFramework.Hosting;
+using GameHosting;
 using GameFramework.Imaging;
 using NUnit.Framework;
 using OpenTK.Graphics.OpenGL;
+using GameHosting.Imaging;
 
 namespace Tests.Textures;
 
@@ -40,7 +41,7 @@ public sealed class TextureManagerTests
         var image = new RgbaImage(width, height);
         for (int i = 0; i < image.Pixels.Length; i++) image.Pixels[i] = (byte)(i * 7);
         var path = Path.Combine(folder, name);
-        Png.Write(path, image);
+        PngWriter.Write(path, image);
         return path;
     }
 

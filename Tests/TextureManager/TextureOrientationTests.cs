@@ -1,8 +1,9 @@
 using GameFramework;
-using GameFramework.Hosting;
+using GameHosting;
 using GameFramework.Imaging;
 using NUnit.Framework;
 using OpenTK.Graphics.OpenGL;
+using GameHosting.Imaging;
 
 namespace Tests.Textures;
 
@@ -30,7 +31,7 @@ public sealed class TextureOrientationTests
         image[0, 3] = (BottomLeft.Item1, BottomLeft.Item2, BottomLeft.Item3, 255);
         image[3, 3] = (BottomRight.Item1, BottomRight.Item2, BottomRight.Item3, 255);
         path = Path.Combine(Path.GetTempPath(), $"opengl1x-orientation-{Guid.NewGuid():N}.png");
-        Png.Write(path, image);
+        PngWriter.Write(path, image);
     }
 
     [OneTimeTearDown]

@@ -5,6 +5,8 @@ using GameApplication.Cli;
 using GameFramework;
 using GameFramework.Imaging;
 using Tests.Support;
+using GameHosting.Native;
+using GameHosting.Imaging;
 
 namespace Tests.Tools;
 
@@ -125,7 +127,7 @@ public class BadInputTests
     {
         var mesh = ObjLoader.Parse("v -1 -1 0\nv 1 -1 0\nv 0 1 0\nf 1 2 3\n", "t.obj");
         var scene = ViewCommand.Scene(Work("never-written.obj"), ViewCommand.Framed(mesh));
-        var image = GameFramework.Hosting.OffscreenHost.RenderFrame(scene.Create, 0, 40, 30);
+        var image = GameHosting.OffscreenHost.RenderFrame(scene.Create, 0, 40, 30);
         Assert.That(image[20, 15].G, Is.GreaterThan(150), "the triangle, from the mesh read before");
     }
 
@@ -171,7 +173,7 @@ public class BadInputTests
     [Test]
     public void ATruncatedPngIsOneCleanLine()
     {
-        var bytes = Png.Encode(new RgbaImage(64, 64));
+        var bytes = PngWriter.Encode(new RgbaImage(64, 64));
         var e = Assert.Throws<InvalidDataException>(() => Png.Decode(bytes[..(bytes.Length / 2)], "half.png"))!;
         Assert.That(e.Message, Does.StartWith("half.png: not a valid image"));
         Assert.That(e.Message.Where(char.IsControl), Is.Empty, e.Message);
@@ -180,7 +182,7 @@ public class BadInputTests
     [Test]
     public void APngHeaderClaimingAHugeImageIsRefusedBeforeDecoding()
     {
-        var bytes = Png.Encode(new RgbaImage(4, 4));
+        var bytes = PngWriter.Encode(new RgbaImage(4, 4));
         // IHDR width and height (big-endian) at bytes 16..23: claim 100000 x 100000 (the CRC then fails too, but the size is read first).
         byte[] huge = [0x00, 0x01, 0x86, 0xA0];
         huge.CopyTo(bytes, 16);

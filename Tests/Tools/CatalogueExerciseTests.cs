@@ -21,7 +21,7 @@ public class CatalogueExerciseTests
         Assert.Multiple(() =>
         {
             foreach (var id in exercises)
-                Assert.That(Starters.Find(id).Problem, Is.Null, $"starter of {id} (add GameApplication/Exercises/...cs with [Exercise(\"{id}\")])");
+                Assert.That(Starters.Find(id).Problem, Is.Null, $"starter of {id} (add Exercises/...cs with [Exercise(\"{id}\")])");
             Assert.That(Starters.Ids.Except(exercises), Is.Empty, "starters whose exercise is not in the catalogue");
         });
     }

@@ -2,6 +2,7 @@ using GameFramework;
 using GameApplication.Grading;
 using GameFramework.Exercises;
 using OpenTK.Graphics.OpenGL;
+using GameApplication;
 
 namespace Tests.Tools;
 

@@ -2,6 +2,7 @@ using System.Globalization;
 using GameApplication.Grading;
 using GameFramework.Imaging;
 using static Tests.Tools.ExerciseTestScenes;
+using GameHosting.Imaging;
 
 namespace Tests.Tools;
 

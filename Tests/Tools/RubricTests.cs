@@ -1,11 +1,12 @@
 using GameApplication.Chapters.C05_Transformations;
-using GameApplication.Exercises;
+using MyExercises;
 using GameApplication.Grading;
 using GameFramework;
-using GameFramework.Hosting;
+using GameHosting;
 using GameFramework.Imaging;
 using OpenTK.Graphics.OpenGL;
 using OpenTK.Input;
+using GameHosting.Imaging;
 
 namespace Tests.Tools;
 
@@ -24,7 +25,7 @@ public class RubricTests
         foreach (var (frame, image) in frames)
         {
             string shot = Path.Combine(TestContext.CurrentContext.WorkDirectory, $"rubric-{TestContext.CurrentContext.Test.Name}-{frame}.png".Replace('"', '\''));
-            Png.Write(shot, image);
+            PngWriter.Write(shot, image);
             TestContext.AddTestAttachment(shot, $"the student's frame {frame}");
         }
         TestContext.Out.WriteLine(string.Join("\n", items.Select(i => $"{(i.Passed ? "pass" : "FAIL")} {i.Name}: {i.Detail}")));

@@ -6,6 +6,7 @@ using GameApplication.Grading;
 using GameFramework.Imaging;
 using OpenTK.Graphics.OpenGL;
 using Tests.Support;
+using GameHosting.Imaging;
 
 namespace Tests.Window;
 

@@ -2,10 +2,11 @@ using System.Drawing;
 using GameApplication;
 using GameApplication.Overlay;
 using GameFramework;
-using GameFramework.Hosting;
+using GameHosting;
 using GameFramework.Imaging;
 using OpenTK.Graphics.OpenGL;
 using Tests.Support;
+using GameHosting.Imaging;
 
 namespace Tests.Window;
 
@@ -45,7 +46,7 @@ public class OverlayTests
         GLCheck.ThrowIfError("drawing the overlay");
         var withOverlay = context.ReadPixels();
         string shot = Path.Combine(TestContext.CurrentContext.WorkDirectory, $"overlay-{sceneId}.png");
-        Png.Write(shot, withOverlay);
+        PngWriter.Write(shot, withOverlay);
         TestContext.AddTestAttachment(shot, "the help overlay over the scene");
         var after = GLState.Snapshot();
         loop.Step(script.FrameAt(loop.Frame + 1));

@@ -2,7 +2,7 @@ using System.Text.RegularExpressions;
 using GameApplication;
 using GameApplication.Overlay;
 using GameFramework;
-using GameFramework.Hosting;
+using GameHosting;
 using OpenTK.Input;
 
 namespace Tests.Window;

@@ -1,6 +1,7 @@
 using GameFramework.Imaging;
 using StbImageWriteSharp;
 using static AssetGen.Canvas;
+using GameHosting.Imaging;
 
 namespace AssetGen;
 
@@ -15,12 +16,12 @@ public static class Assets
     public static IReadOnlyList<(string Name, byte[] Bytes)> All() =>
     [
         ("crazy_taxi.png", EncodeRgb(CrazyTaxi())),
-        ("houses.png", Png.Encode(Houses())),
-        ("ui_atlas.png", Png.Encode(UiAtlas())),
-        ("snow.png", Png.Encode(Snowflake())),
+        ("houses.png", PngWriter.Encode(Houses())),
+        ("ui_atlas.png", PngWriter.Encode(UiAtlas())),
+        ("snow.png", PngWriter.Encode(Snowflake())),
         ("checker.png", EncodeRgb(Checker())),
-        ("font.png", Png.Encode(Font.Sheet())),
-        .. SurfaceAssets.All().Select(a => (a.Name, a.Alpha ? Png.Encode(a.Image) : EncodeRgb(a.Image))),
+        ("font.png", PngWriter.Encode(Font.Sheet())),
+        .. SurfaceAssets.All().Select(a => (a.Name, a.Alpha ? PngWriter.Encode(a.Image) : EncodeRgb(a.Image))),
         .. Meshes.All(),
     ];
 

@@ -1,6 +1,7 @@
 using GameFramework;
 using OpenTK.Graphics.OpenGL;
 using OpenTK.Input;
+using GameHosting;
 
 namespace GameApplication.Chapters.C04_StatesAndPrimitives;
 

@@ -1,5 +1,6 @@
 using Math_Implementation;
 using OpenTK.Graphics.OpenGL;
+using GameFramework;
 
 namespace GameApplication.Chapters.C05_Transformations;
 

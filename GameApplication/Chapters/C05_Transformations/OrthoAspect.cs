@@ -1,5 +1,6 @@
 using OpenTK.Graphics.OpenGL;
 using OpenTK.Input;
+using GameFramework;
 
 namespace GameApplication.Chapters.C05_Transformations;
 

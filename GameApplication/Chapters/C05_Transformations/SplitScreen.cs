@@ -1,4 +1,5 @@
 using OpenTK.Graphics.OpenGL;
+using GameFramework;
 
 namespace GameApplication.Chapters.C05_Transformations;
 

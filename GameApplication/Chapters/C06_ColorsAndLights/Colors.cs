@@ -1,7 +1,6 @@
 using Math_Implementation;
 using OpenTK.Graphics.OpenGL;
 using GameFramework;
-using Grid = GameApplication.Chapters.C05_Transformations.Grid;
 
 namespace GameApplication.Chapters.C06_ColorsAndLights;
 

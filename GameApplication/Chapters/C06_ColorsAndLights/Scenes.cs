@@ -1,4 +1,5 @@
 using GameFramework;
+using GameHosting;
 
 namespace GameApplication.Chapters.C06_ColorsAndLights;
 

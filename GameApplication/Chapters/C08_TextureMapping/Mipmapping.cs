@@ -1,6 +1,7 @@
 using GameFramework.Imaging;
 using Math_Implementation;
 using OpenTK.Graphics.OpenGL;
+using GameFramework;
 
 namespace GameApplication.Chapters.C08_TextureMapping;
 

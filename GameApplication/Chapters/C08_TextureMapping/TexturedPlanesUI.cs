@@ -1,5 +1,6 @@
 using System.Drawing;
 using OpenTK.Graphics.OpenGL;
+using GameFramework;
 
 namespace GameApplication.Chapters.C08_TextureMapping;
 

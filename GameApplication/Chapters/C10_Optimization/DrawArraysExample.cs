@@ -2,7 +2,6 @@ using System.Runtime.InteropServices;
 using GameFramework;
 using Math_Implementation;
 using OpenTK.Graphics.OpenGL;
-using Grid = GameApplication.Chapters.C05_Transformations.Grid;
 
 namespace GameApplication.Chapters.C10_Optimization;
 

@@ -1,5 +1,6 @@
 using GameFramework;
 using OpenTK.Input;
+using GameHosting;
 
 namespace GameApplication.Chapters.C10_Optimization;
 

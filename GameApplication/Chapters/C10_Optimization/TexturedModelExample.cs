@@ -1,7 +1,6 @@
 using GameFramework;
 using Math_Implementation;
 using OpenTK.Graphics.OpenGL;
-using Grid = GameApplication.Chapters.C05_Transformations.Grid;
 
 namespace GameApplication.Chapters.C10_Optimization;
 
