@@ -54,6 +54,7 @@ public static class Program
         root.Subcommands.Add(WindowCommand.Build());
         root.Subcommands.Add(InfoCommand.Build());
         root.Subcommands.Add(CheckCommand.Build());
+        root.Subcommands.Add(FingerprintCommand.Build());
         root.Subcommands.Add(Grading.CheckWorker.Build());
         root.Subcommands.Add(GalleryCommand.Build());
         root.Subcommands.Add(DocsCommand.Build());

@@ -67,7 +67,10 @@ public static class CheckCommand
         if (exercises.Count == 0) throw new UserError("the catalogue has no exercises yet");
         if (assemblyPath != null) ExerciseDiscovery.CheckStudentAssembly(assemblyPath);
         CheckReport.Prepare(OptionValues.CheckOutput("--out", outDir, isFolder: true));
-        var results = CheckOne(exercises, assemblyPath, reference, outDir, new References(exercises, limits.Timeout), limits, isolation, stdout, stderr, out string page);
+        // A class still as the starter left it needs no reference to fail.
+        IReadOnlyDictionary<string, string> unchanged = reference ? new Dictionary<string, string>() : StarterFingerprint.Unchanged(assemblyPath ?? StarterAssemblyPath);
+        var references = new References([.. exercises.Where(e => !unchanged.ContainsKey(e.Id))], limits.Timeout);
+        var results = CheckOne(exercises, assemblyPath, reference, outDir, references, limits, isolation, stdout, stderr, out string page);
         int passed = results.Count(r => r.Passed);
         string who = reference ? "the reference solutions" : assemblyPath != null ? Path.GetFileName(assemblyPath) : "the in-tree starters";
         stdout.WriteLine($"{passed} of {results.Count} passed ({who}); report: {page}");
@@ -101,16 +104,32 @@ public static class CheckCommand
             }
             else
             {
-                var students = new StudentProcesses(assemblyPath, limits, isolation);
-                progress.Working(exercises[0].Id);
-                students.Run([.. exercises.Select(e => e.Id)], outcome =>
+                // A class still as the starter left it fails without being run; the others render in the student's process.
+                var unchanged = StarterFingerprint.Unchanged(assemblyPath ?? StarterAssemblyPath);
+                foreach (var exercise in exercises.Where(e => unchanged.ContainsKey(e.Id)))
                 {
-                    var exercise = exercises.First(e => e.Id == outcome.Id);
-                    Done(exercise, outcome.StudentName.Length > 0 ? outcome.StudentName : StudentLabel(assemblyPath), outcome.Render);
-                    if (results.Count < exercises.Count) progress.Working(exercises[results.Count].Id);
-                });
+                    results.Add(new(exercise, unchanged[exercise.Id], false, StarterFingerprint.Reason(unchanged[exercise.Id]), []));
+                    progress.Step(FormatLine(results[^1], idWidth));
+                }
+                var toRender = exercises.Where(e => !unchanged.ContainsKey(e.Id)).ToList();
+                var students = new StudentProcesses(assemblyPath, limits, isolation);
+                if (toRender.Count > 0)
+                {
+                    progress.Working(toRender[0].Id);
+                    students.Run([.. toRender.Select(e => e.Id)], outcome =>
+                    {
+                        var exercise = toRender.First(e => e.Id == outcome.Id);
+                        Done(exercise, outcome.StudentName.Length > 0 ? outcome.StudentName : StudentLabel(assemblyPath), outcome.Render);
+                        if (results.Count < exercises.Count) progress.Working(toRender[results.Count - unchanged.Count].Id);
+                    });
+                }
                 if (assemblyPath != null)
-                    strays.AddRange(students.MarkedIds.Where(id => !Exercises.Any(e => e.Id == id)).Order(StringComparer.Ordinal));
+                {
+                    IEnumerable<string> marked = toRender.Count > 0 ? students.MarkedIds : StarterFingerprint.Of(assemblyPath).Keys;
+                    strays.AddRange(marked.Where(id => !Exercises.Any(e => e.Id == id)).Order(StringComparer.Ordinal));
+                }
+                var order = exercises.Select((e, i) => (e.Id, i)).ToDictionary(x => x.Id, x => x.i, StringComparer.Ordinal);
+                results.Sort((a, b) => order[a.Exercise.Id].CompareTo(order[b.Exercise.Id]));
             }
         }
         foreach (var stray in strays)

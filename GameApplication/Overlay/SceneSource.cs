@@ -14,13 +14,20 @@ namespace GameApplication.Overlay;
 /// </summary>
 public static class SceneSource
 {
-    static readonly Lazy<(MetadataReaderProvider? Pdb, string? Root)> Debug = new(OpenPdb);
+    /// <summary>The assemblies whose classes the catalogue shows, each with a file of it that finds the repository root in its
+    /// PDB: the chapters' scenes, and the test scenes of the student's library that the book shows as they are.</summary>
+    static readonly Dictionary<Assembly, Lazy<(MetadataReaderProvider? Pdb, string? Root)>> Debug = new()
+    {
+        [typeof(SceneSource).Assembly] = new(() => OpenPdb(typeof(SceneSource).Assembly, "GameApplication/Program.cs")),
+        [typeof(Game).Assembly] = new(() => OpenPdb(typeof(Game).Assembly, "GameFramework/Game.cs")),
+    };
 
     /// <summary>"GameApplication/Chapters/C04_StatesAndPrimitives/Sample.cs", or null for a class from outside the repository.</summary>
     public static string? SourceFile(Type sceneType)
     {
-        var (pdb, root) = Debug.Value;
-        if (sceneType.Assembly != typeof(SceneSource).Assembly || pdb == null || root == null) return null;
+        if (!Debug.TryGetValue(sceneType.Assembly, out var debug)) return null;
+        var (pdb, root) = debug.Value;
+        if (pdb == null || root == null) return null;
         var reader = pdb.GetMetadataReader();
         // The file most of the class's own methods are in (a class is one file unless it is partial).
         var votes = new Dictionary<string, int>();
@@ -41,17 +48,15 @@ public static class SceneSource
         return File.Exists(Path.Combine(root, conventional)) ? conventional : null;
     }
 
-    /// <summary>The PDB of this assembly and the repository root its paths start with (found from Program.cs's path).</summary>
-    static (MetadataReaderProvider?, string?) OpenPdb()
+    /// <summary>The PDB of <paramref name="assembly"/> and the repository root its paths start with (found from <paramref name="anchor"/>'s path).</summary>
+    static (MetadataReaderProvider?, string?) OpenPdb(Assembly assembly, string anchor)
     {
         try
         {
-            var assembly = typeof(SceneSource).Assembly;
             string pdbPath = Path.ChangeExtension(assembly.Location, ".pdb");
             if (!File.Exists(pdbPath)) return (null, null);
             var pdb = MetadataReaderProvider.FromPortablePdbStream(File.OpenRead(pdbPath));
             var reader = pdb.GetMetadataReader();
-            const string anchor = "GameApplication/Program.cs";
             foreach (var handle in reader.Documents)
             {
                 string path = reader.GetString(reader.GetDocument(handle).Name).Replace('\\', '/');

@@ -86,7 +86,7 @@ public class WindowHostTests
         // Every key a scene or the framework's camera reads, from the sources the catalogue is built from.
         string root = RepositoryRoot();
         var files = Directory.EnumerateFiles(Path.Combine(root, "GameApplication", "Chapters"), "*.cs", SearchOption.AllDirectories)
-            .Concat(Directory.EnumerateFiles(Path.Combine(root, "GameApplication", "Exercises"), "*.cs"))
+            .Concat(Directory.EnumerateFiles(Path.Combine(root, "Exercises"), "*.cs"))
             .Append(Path.Combine(root, "GameFramework", "Camera.cs"));
         var sceneKeys = new SortedSet<string>();
         foreach (var file in files)
