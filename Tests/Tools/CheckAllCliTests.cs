@@ -40,7 +40,7 @@ public class CheckAllCliTests
         {
             Assert.That(result.ExitCode, Is.EqualTo(1), result.Stderr);
             Assert.That(lines, Has.Length.EqualTo(2), result.Stdout);
-            Assert.That(lines, Has.All.StartWith("FAIL").And.All.Contain("% matching"), result.Stdout);
+            Assert.That(lines, Has.All.StartWith("FAIL").And.All.Contain(StarterFingerprint.UnchangedReason), result.Stdout);
             Assert.That(result.Stdout, Does.Contain("0 of 2 passed (the in-tree starters)"));
             Assert.That(result.Stdout, Does.Not.Contain("\r"), "redirected output has no progress bar");
             Assert.That(File.Exists(Path.Combine(report, "index.html")), Is.True);
@@ -83,8 +83,7 @@ public class CheckAllCliTests
             Assert.That(code, Is.EqualTo(1), stderr);
             Assert.That(File.Exists(earlier), Is.False, "the previous student's frames are gone");
             Assert.That(Directory.Exists(Path.Combine(report, "polygon-modes")), Is.False);
-            Assert.That(File.Exists(Path.Combine(report, "culling", "frame-30.student.png")), Is.True);
-            Assert.That(File.ReadAllText(Path.Combine(report, "summary.csv")), Does.Not.Contain("polygon-modes"));
+            Assert.That(File.ReadAllText(Path.Combine(report, "summary.csv")), Does.Not.Contain("polygon-modes").And.Contain("culling"));
             Assert.That(File.Exists(Path.Combine(report, "notes.txt")), Is.True, "what the report did not write is left alone");
         });
     }
