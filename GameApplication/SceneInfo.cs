@@ -1,6 +1,7 @@
-using GameApplication;
+using GameFramework;
 using GameHosting;
-namespace GameFramework;
+
+namespace GameApplication;
 
 /// <summary>One entry of the scene catalogue: a demo or exercise of a book section.</summary>
 /// <param name="Id">Stable, lower-case id used on the command line and for golden folders.</param>
