@@ -2,6 +2,7 @@ using System.Diagnostics;
 using System.Globalization;
 using System.Reflection;
 using GameFramework;
+using GameHosting;
 
 namespace GradingWorker;
 

@@ -1,6 +1,7 @@
 using System.Text;
 using System.Text.Json;
 using GameFramework;
+using GameHosting;
 using OpenTK.Input;
 
 namespace GradingWorker;

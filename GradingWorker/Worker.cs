@@ -2,7 +2,7 @@ using System.IO.Pipes;
 using System.Reflection;
 using System.Text.Json;
 using GameFramework;
-using GameFramework.Hosting;
+using GameHosting;
 
 namespace GradingWorker;
 
@@ -14,7 +14,7 @@ namespace GradingWorker;
 /// that exercise's FAIL. After an exercise that threw, the worker stops and the grader starts a fresh one for the rest.
 /// </summary>
 /// <remarks>
-/// <c>GradingWorker --channel HANDLE (--assembly STUDENT.dll | --starters GameApplication.dll)</c>. The job (the
+/// <c>GradingWorker --channel HANDLE --assembly STUDENT.dll</c>. The job (the
 /// exercises, their frames and input) arrives as one JSON line on standard input; the answers go on the inherited
 /// pipe HANDLE, never on standard output, which is the student's (<see cref="ChannelReader"/> has the format). The
 /// worker references GameFramework only: the reference scenes are not in this process, and an assembly that holds them
@@ -26,17 +26,16 @@ public static class Worker
 
     public static int Main(string[] args)
     {
-        string? channelHandle = null, assemblyPath = null, startersPath = null;
+        string? channelHandle = null, assemblyPath = null;
         for (int i = 0; i + 1 < args.Length; i += 2)
             switch (args[i])
             {
                 case "--channel": channelHandle = args[i + 1]; break;
                 case "--assembly": assemblyPath = args[i + 1]; break;
-                case "--starters": startersPath = args[i + 1]; break;
             }
-        if (channelHandle == null || (assemblyPath == null) == (startersPath == null))
+        if (channelHandle == null || assemblyPath == null)
         {
-            Console.Error.WriteLine("usage: GradingWorker --channel HANDLE (--assembly STUDENT.dll | --starters GameApplication.dll); started by `check`");
+            Console.Error.WriteLine("usage: GradingWorker --channel HANDLE --assembly STUDENT.dll; started by `check`");
             return 2;
         }
         using var pipe = new AnonymousPipeClientStream(PipeDirection.Out, channelHandle);
@@ -54,14 +53,12 @@ public static class Worker
         }
         channel.Send(new(Events.Ready));
 
-        if (startersPath == null) RefuseTheReference(channel);
+        RefuseTheReference(channel);
         Assembly assembly;
         ExerciseDiscovery discovery;
         try
         {
-            // The in-tree starters live in GameApplication beside the references: a student checking their own copy of
-            // the repository, not a class being graded (a submission named GameApplication is refused).
-            assembly = startersPath != null ? Assembly.LoadFrom(startersPath) : ExerciseDiscovery.LoadAssembly(assemblyPath!);
+            assembly = ExerciseDiscovery.LoadAssembly(assemblyPath);
             discovery = new ExerciseDiscovery(assembly);
         }
         catch (SubmissionError e)

@@ -5,6 +5,7 @@ using System.Text;
 using GameApplication.Cli;
 using GameFramework;
 using GradingWorker;
+using GameHosting;
 
 namespace GameApplication.Grading;
 

@@ -3,9 +3,11 @@ using System.Globalization;
 using System.Reflection;
 using GameApplication.Cli;
 using GameFramework;
-using GameFramework.Hosting;
+using GameHosting;
 using GameFramework.Imaging;
 using GradingWorker;
+using GameHosting.Native;
+using GameHosting.Imaging;
 
 namespace GameApplication.Grading;
 

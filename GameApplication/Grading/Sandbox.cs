@@ -81,12 +81,11 @@ public static class Sandbox
     static string DotnetHost => Path.Combine(DotnetRoot, OperatingSystem.IsWindows() ? "dotnet.exe" : "dotnet");
 
     /// <summary>
-    /// The command line of a worker for <paramref name="studentAssembly"/> (null: the in-tree starters of
-    /// GameApplication, for a student checking their own copy of the repository): sandboxed unless
-    /// <paramref name="unsandboxed"/>, with the pipe <paramref name="channel"/> inherited.
+    /// The command line of a worker for <paramref name="studentAssembly"/>: sandboxed unless <paramref name="unsandboxed"/>,
+    /// with the pipe <paramref name="channel"/> inherited.
     /// </summary>
     /// <param name="alone">The assembly lies among other students' (one .dll per student in a class folder): it alone is bound, none of its neighbours.</param>
-    public static ProcessStartInfo Worker(string? studentAssembly, bool alone, string channel, bool unsandboxed, long heapLimitBytes)
+    public static ProcessStartInfo Worker(string studentAssembly, bool alone, string channel, bool unsandboxed, long heapLimitBytes)
     {
         var environment = new Dictionary<string, string>
         {
@@ -108,7 +107,7 @@ public static class Sandbox
         {
             var direct = new ProcessStartInfo(DotnetHost) { UseShellExecute = false };
             direct.ArgumentList.Add(worker);
-            foreach (var arg in WorkerArgs(channel, studentAssembly, studentAssembly == null ? null : Path.GetFullPath(studentAssembly), Path.Combine(AppFolder, "GameApplication.dll"))) direct.ArgumentList.Add(arg);
+            foreach (var arg in new[] { "--channel", channel, "--assembly", Path.GetFullPath(studentAssembly) }) direct.ArgumentList.Add(arg);
             foreach (var (key, value) in environment) direct.Environment[key] = value;
             return direct;
         }
@@ -117,9 +116,6 @@ public static class Sandbox
         if (!DotnetRoot.StartsWith("/usr/", StringComparison.Ordinal)) args.AddRange(["--ro-bind", DotnetRoot, DotnetRoot]);
         if (environment.TryGetValue("OPENGL1X_OSMESA", out var osmesa) && File.Exists(osmesa) && !osmesa.StartsWith("/usr/", StringComparison.Ordinal))
             args.AddRange(["--ro-bind", osmesa, osmesa]);
-        if (studentAssembly == null)
-            args.AddRange(["--ro-bind", AppFolder, Grader]); // the starters: the student's own repository
-        else
         {
             foreach (var file in Closure(worker, AppFolder, excluding: ExerciseDiscovery.ReferenceAssemblies))
                 args.AddRange(["--ro-bind", file, $"{Grader}/{Path.GetFileName(file)}"]);
@@ -135,17 +131,12 @@ public static class Sandbox
         }
         args.AddRange(["--chdir", "/tmp", "--clearenv", "--setenv", "PATH", "/usr/bin:/bin", "--setenv", "HOME", "/tmp", "--setenv", "TMPDIR", "/tmp", "--setenv", "DOTNET_ROOT", DotnetRoot]);
         foreach (var (key, value) in environment) args.AddRange(["--setenv", key, value]);
-        args.AddRange(["--", DotnetHost, $"{Grader}/GradingWorker.dll"]);
-        string? inside = studentAssembly == null ? null : $"{Submission}/{Path.GetFileName(studentAssembly)}";
-        args.AddRange(WorkerArgs(channel, studentAssembly, inside, $"{Grader}/GameApplication.dll"));
+        args.AddRange(["--", DotnetHost, $"{Grader}/GradingWorker.dll", "--channel", channel, "--assembly", $"{Submission}/{Path.GetFileName(studentAssembly)}"]);
 
         var start = new ProcessStartInfo(FindOnPath("bwrap")!) { UseShellExecute = false };
         foreach (var arg in args) start.ArgumentList.Add(arg);
         return start;
     }
-
-    static IEnumerable<string> WorkerArgs(string channel, string? studentAssembly, string? assemblyInside, string starters) =>
-        studentAssembly != null ? ["--channel", channel, "--assembly", assemblyInside!] : ["--channel", channel, "--starters", starters];
 
     /// <summary>The student's copies of the companion are not theirs to bring: the worker's own are bound.</summary>
     static readonly string[] StudentExcludes = ["GameApplication", "GameFramework", "GameHosting", "GradingWorker", "Math_Implementation", "OpenTK", "StbImageSharp", "StbImageWriteSharp"];

@@ -306,7 +306,7 @@ public sealed class StudentProcesses(string? assemblyPath, IsolationLimits limit
             {
                 // Without bubblewrap the command line has said so already (CheckCommand); here it runs the worker as it can.
                 bool unsandboxed = limits.Unsandboxed || Sandbox.Unavailable != null;
-                var start = Sandbox.Worker(assemblyPath, alone, channel.GetClientHandleAsString(), unsandboxed, (long)limits.MemoryMegabytes * 1024 * 1024);
+                var start = Sandbox.Worker(assemblyPath ?? CheckCommand.StarterAssemblyPath, alone, channel.GetClientHandleAsString(), unsandboxed, (long)limits.MemoryMegabytes * 1024 * 1024);
                 start.WorkingDirectory = folder;
                 if (unsandboxed) start.Environment["TMPDIR"] = folder;
                 start.RedirectStandardInput = start.RedirectStandardOutput = start.RedirectStandardError = true;

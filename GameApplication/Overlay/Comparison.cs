@@ -1,7 +1,7 @@
 using GradingWorker;
 using GameApplication.Grading;
 using GameFramework;
-using GameFramework.Hosting;
+using GameHosting;
 using OpenTK.Graphics;
 
 namespace GameApplication.Overlay;
