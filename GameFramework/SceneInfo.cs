@@ -34,12 +34,12 @@ public sealed record SceneInfo(
 /// <param name="OtherId">The scene it is held against (may be this scene's own id).</param>
 /// <param name="OtherFrame">That scene's frame.</param>
 /// <param name="Why">What the difference shows, for the failure message.</param>
-/// <param name="MinFraction">The least fraction of pixels that must differ: 0.5% unless the lesson lives in a few
-/// edges (smoothing); never below the golden tolerance of 0.1%, so two pictures that pass as one golden cannot
-/// pass as a difference.</param>
+/// <param name="MinFraction">The least share of the drawn pixels (those not the background in either picture) that must
+/// differ visibly, by 16 levels or more: about half of what the lesson shows, so the check fails when the lesson's code
+/// is gone; never below 0.5%, so two pictures that pass as one golden cannot pass as a difference.</param>
 public sealed record LessonDifference(int Frame, string OtherId, int OtherFrame, string Why, double MinFraction = LessonDifference.DefaultMinFraction)
 {
-    public const double DefaultMinFraction = 0.005;
+    public const double DefaultMinFraction = 0.01;
 }
 
 /// <summary>An intended byte-identical twin of a scene's goldens.</summary>

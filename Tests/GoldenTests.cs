@@ -26,8 +26,9 @@ public class GoldenTests
     public void MatchesGolden(string sceneId, int frame)
     {
         var actual = Render(sceneId, frame);
-        GoldenComparer.AssertMatches(sceneId, frame, actual,
+        var golden = GoldenComparer.AssertMatches(sceneId, frame, actual,
             Path.Combine(GoldenComparer.GoldenRoot, sceneId, $"frame-{frame}.png"));
+        GoldenComparer.AssertEmptyFrameFails(sceneId, frame, golden);
     }
 
     [Test]

@@ -18,8 +18,12 @@ namespace Tests;
 /// </summary>
 public class LessonTests
 {
-    /// <summary>No lesson may ask for less: the golden tolerance (0.1% of the pixels) would call such pictures equal.</summary>
-    public const double LeastMinFraction = ImageDiff.DefaultMaxFraction;
+    /// <summary>
+    /// No lesson may ask for less (a share of the drawn pixels differing visibly): more than the golden tolerance,
+    /// <see cref="GoldenComparer.DrawnFraction"/> of the drawn pixels at 2 levels, so two pictures that pass as one golden
+    /// cannot pass as a difference. Two scenes of a section that differ less look alike.
+    /// </summary>
+    public const double LeastMinFraction = 0.005;
 
     /// <summary>
     /// Byte-identical pairs known to be wrong and being fixed in their chapters: listed so the test holds for
@@ -27,6 +31,10 @@ public class LessonTests
     /// 1.8 sorted scenes and the 1.10 halfspace scene now show their lessons.)
     /// </summary>
     static readonly HashSet<(string, string)> PendingFixes = [];
+
+    /// <summary>Lookalike scenes of one section whose scene files are being rewritten elsewhere: listed so the check
+    /// holds for every other section.</summary>
+    static readonly HashSet<(string, string)> PendingLookalikes = [];
 
     static readonly Dictionary<(string Id, int Frame), RgbaImage> Frames = [];
     static readonly Lock FramesLock = new();
@@ -58,11 +66,53 @@ public class LessonTests
     [TestCaseSource(nameof(DifferenceCases))]
     public void LessonPicturesDiffer(string sceneId, int frame, string otherId, int otherFrame, string why, double minFraction)
     {
-        Assert.That(minFraction, Is.GreaterThan(LeastMinFraction), $"{sceneId}: MustDiffer asks for less than the golden tolerance");
-        var diff = ImageDiff.Compare(FrameOf(otherId, otherFrame), FrameOf(sceneId, frame));
-        Assert.That(diff.SizeMismatch, Is.Null, $"{sceneId} frame {frame} vs {otherId} frame {otherFrame}: {diff.SizeMismatch}");
-        Assert.That(diff.Fraction, Is.GreaterThanOrEqualTo(minFraction),
-            $"{sceneId} frame {frame} must differ from {otherId} frame {otherFrame} ({why}), but only {diff.DifferingPixels} of {diff.TotalPixels} pixels differ ({diff.Fraction.ToString("P3", CultureInfo.InvariantCulture)}, at least {minFraction.ToString("P2", CultureInfo.InvariantCulture)} needed)");
+        Assert.That(minFraction, Is.GreaterThanOrEqualTo(LeastMinFraction), $"{sceneId}: MustDiffer asks for less than {LeastMinFraction:P1} of the drawn pixels, which the golden tolerance could call equal");
+        var (other, mine) = (FrameOf(otherId, otherFrame), FrameOf(sceneId, frame));
+        Assert.That(ImageDiff.Compare(other, mine).SizeMismatch, Is.Null, $"{sceneId} frame {frame} vs {otherId} frame {otherFrame}: sizes differ");
+        var diff = Visible.Difference(other, mine);
+        Assert.That(diff.Share, Is.GreaterThanOrEqualTo(minFraction),
+            $"{sceneId} frame {frame} must differ visibly from {otherId} frame {otherFrame} ({why}), but only {diff.Differing} of the {diff.Drawn} drawn pixels differ by {Visible.Levels} levels or more ({diff.Share.ToString("P3", CultureInfo.InvariantCulture)}, at least {minFraction.ToString("P2", CultureInfo.InvariantCulture)} needed)");
+    }
+
+    /// <summary>Scenes joined by SameAs (directly or through a third) are one family of intended twins.</summary>
+    static Func<string, string> Families()
+    {
+        var family = SceneCatalog.All.ToDictionary(s => s.Id, s => s.Id);
+        string Root(string id) => family[id] == id ? id : family[id] = Root(family[id]);
+        foreach (var scene in SceneCatalog.All)
+            if (scene.SameAs is { } twin && family.ContainsKey(twin.OtherId)) family[Root(scene.Id)] = Root(twin.OtherId);
+        return Root;
+    }
+
+    public static IEnumerable<TestCaseData> SectionCases() =>
+        from section in SceneCatalog.All.GroupBy(s => s.Section)
+        where section.Count() > 1
+        select new TestCaseData(section.Key).SetName($"LookDifferent(section {section.Key})");
+
+    /// <summary>
+    /// Two scenes of one section are two lessons: a student must see them differ. A pair whose goldens differ in
+    /// fewer visible pixels than a MustDiffer asks for fails, unless SameAs says they are twins on purpose.
+    /// </summary>
+    [TestCaseSource(nameof(SectionCases))]
+    public void ScenesOfASectionLookDifferent(string section)
+    {
+        var root = Families();
+        var frames = (from scene in SceneCatalog.All
+                      where scene.Section == section
+                      from frame in scene.GoldenFrames
+                      select (scene.Id, Frame: frame)).ToList();
+        var alike = new List<string>();
+        foreach (var pair in from a in frames
+                             from b in frames
+                             where string.CompareOrdinal(a.Id, b.Id) < 0 && root(a.Id) != root(b.Id)
+                             group (a.Frame, b.Frame) by (A: a.Id, B: b.Id))
+        {
+            // The two scenes look alike when no golden frame of one differs visibly from any golden frame of the other.
+            var (share, frameA, frameB) = pair.Select(f => (Visible.Difference(FrameOf(pair.Key.A, f.Item1), FrameOf(pair.Key.B, f.Item2)).Share, f.Item1, f.Item2)).Max();
+            if (share < LeastMinFraction && !PendingLookalikes.Contains((pair.Key.A, pair.Key.B)))
+                alike.Add($"{pair.Key.A} vs {pair.Key.B}: at most {share.ToString("P3", CultureInfo.InvariantCulture)} of the drawn pixels differ visibly (frame {frameA} vs frame {frameB})");
+        }
+        Assert.That(alike, Is.Empty, $"scenes of {section} a student cannot tell apart (make each lesson show, or declare SameAs):" + Environment.NewLine + string.Join(Environment.NewLine, alike));
     }
 
     [Test]
@@ -101,11 +151,7 @@ public class LessonTests
     [Test]
     public void EveryByteIdenticalPairOfScenesIsAnIntendedTwin()
     {
-        // Scenes joined by SameAs (directly or through a third) are one family of intended twins.
-        var family = SceneCatalog.All.ToDictionary(s => s.Id, s => s.Id);
-        string Root(string id) => family[id] == id ? id : family[id] = Root(family[id]);
-        foreach (var scene in SceneCatalog.All)
-            if (scene.SameAs is { } twin && family.ContainsKey(twin.OtherId)) family[Root(scene.Id)] = Root(twin.OtherId);
+        var Root = Families();
 
         var unexplained = new List<string>();
         var pendingSeen = new HashSet<(string, string)>();

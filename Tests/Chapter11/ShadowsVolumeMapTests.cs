@@ -77,4 +77,42 @@ public class ShadowsVolumeMapTests
         Assert.That(Probes(0).Count(p => ShadowsGeometry.Brightest(outside, p.Pixel) < Threshold != p.Shadowed), Is.Zero,
             "from outside every volume z-pass is right too");
     }
+
+    /// <summary>
+    /// The front cap (the caster's lit triangles) closes each volume towards the light. Z-fail counts the faces behind
+    /// the visible surface, so on a caster's own lit side the back cap behind it adds 1 and only the front cap, at the
+    /// surface's depth, takes it away again: without it the head's lit side goes dark. Probes at the centres of the
+    /// head's triangles that face the light and the camera, where our ray casts see both, must be about as bright as
+    /// the shadow map draws them (two may fall on an edge the two rasterise differently).
+    /// </summary>
+    [Test]
+    public void ZFailLeavesTheCastersLitSideLit()
+    {
+        const int frame = 0; // the high camera sees the head's lit side (at 240 it looks along the floor from inside the shadow)
+        var (eye, target) = ShadowStage.CameraAt(frame * SceneDriver.FixedTimestep);
+        var head = ShadowsGeometry.Head;
+        var volumes = TestRender.Frame("shadow-volumes", frame);
+        var map = TestRender.Frame("shadow-mapping", frame);
+        var probes = new List<(Vector3 World, (int X, int Y) Pixel)>();
+        for (int t = 0; t < head.TriangleCount; t++)
+        {
+            Vector3 a = head.Vertices[head.Triangles[t * 3]], b = head.Vertices[head.Triangles[t * 3 + 1]], c = head.Vertices[head.Triangles[t * 3 + 2]];
+            Vector3 n = Vector3.Cross(b - a, c - a);
+            if (n.Length < 1e-6f) continue; // too small to hold a probe pixel
+            n = Vector3.Normalize(n);
+            Vector3 p = (a + b + c) * (1.0f / 3), off = p + n * 0.01f; // just outside, so its own triangle does not block the rays
+            if (Vector3.Dot(Vector3.Normalize(ShadowStage.FixedLight - p), n) < 0.3f || Vector3.Dot(Vector3.Normalize(eye - p), n) < 0.3f) continue;
+            if (ShadowsGeometry.Blocked(off, ShadowStage.FixedLight) || ShadowsGeometry.Blocked(eye, off)) continue;
+            var pixel = ShadowsGeometry.ToPixel(p, eye, target);
+            if (pixel.X < 0 || pixel.Y < 0 || pixel.X >= TestRender.Width || pixel.Y >= TestRender.Height) continue;
+            probes.Add((p, pixel));
+        }
+        Assert.That(probes, Has.Count.GreaterThan(20), "probes on the head's lit side");
+        var dark = probes.Where(p => ShadowsGeometry.Brightest(volumes, p.Pixel) < ShadowsGeometry.Brightest(map, p.Pixel) * 0.8)
+            .Select(p => $"{p.World} pixel {p.Pixel}: volumes {volumes[p.Pixel.X, p.Pixel.Y]}, map {map[p.Pixel.X, p.Pixel.Y]}").ToList();
+        // With the cap all 70 probes are lit; without it 13 go dark (where the view ray behind the face leaves the
+        // volume through its back, not through the head's own unlit side).
+        Assert.That(dark.Count, Is.LessThanOrEqualTo(2),
+            $"frame {frame}: {dark.Count} of {probes.Count} probes on the head's lit side are dark in the shadow volumes (is the front cap drawn?):" + Environment.NewLine + string.Join(Environment.NewLine, dark.Take(10)));
+    }
 }

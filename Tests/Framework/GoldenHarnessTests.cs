@@ -36,4 +36,15 @@ public class GoldenHarnessTests
             failureRoot: Path.Combine(TestContext.CurrentContext.WorkDirectory, "harness-self-test")))!;
         Assert.That(failure.Message, Does.Contain("dotnet run --project GameApplication -- render clear-window --out Tests/Goldens"));
     }
+
+    /// <summary>`point` draws one pixel; 0.1 % of the frame (480 pixels) would let the cleared window pass as it.</summary>
+    [Test]
+    public void TheClearedWindowFailsTheOnePointGolden()
+    {
+        var cleared = TestRender.Frame("clear-window", 0, TestRender.GoldenWidth, TestRender.GoldenHeight);
+        string golden = Path.Combine(GoldenComparer.GoldenRoot, "point", "frame-0.png");
+        var failure = Assert.Throws<AssertionException>(() => GoldenComparer.AssertMatches("point", 0, cleared, golden,
+            failureRoot: Path.Combine(TestContext.CurrentContext.WorkDirectory, "harness-self-test")))!;
+        Assert.That(failure.Message, Does.Contain("1 of 480000 pixels differ").And.Contain("0 pixels)"));
+    }
 }

@@ -8,7 +8,7 @@ public static class Scenes
 
     /// <summary>S7's cut: the part of the far house behind the near one's transparent corner, about 0.4% of the
     /// 800x600 frame (as small as in the book's Chapter7_tex7.png).</summary>
-    const double CutFraction = 0.003;
+    const double CutFraction = 0.005; // of the drawn pixels: the cut is a strip of one house (measured 0.8 %)
 
     static SceneInfo Planes(string id, Func<Game> create, string title, string teaches, bool exercise = false,
         string section = PlanesSection, string sectionTitle = PlanesTitle, LessonDifference[]? mustDiffer = null, Twin? sameAs = null) =>
@@ -57,6 +57,6 @@ public static class Scenes
         new("sorting-sorted", "1.8.13", "Sorting Objects", "Transparent objects sorted far to near", () => new SortingObjects(sorted: true), [0, 120],
             "Opaque pass, then the transparent render commands bubble-sorted by distance to the camera (from the inverse view matrix), furthest first: every hut shows through the others' transparent texels.",
             MustDiffer: [new(0, "sorting-unsorted", 0, "sorted far to near, no hut is cut by a nearer one drawn first"),
-                         new(120, "sorting-unsorted", 120, "sorted far to near, no hut is cut by a nearer one drawn first")]),
+                         new(120, "sorting-unsorted", 120, "sorted far to near, no hut is cut by a nearer one drawn first", MinFraction: 0.03)]),
     ];
 }

@@ -37,7 +37,7 @@ public static class Scenes
         new("halfspace-culling", "1.10.5.1", "Halfspace Culling", "Camera plane test", () => new HalfspaceCullingExample(), [60, 89, 90],
             "The head is drawn only while its centre is in front of the plane through the camera (the yellow line on the map): brushing past, it is drawn at frame 89 and gone at 90, though half of it is still beside the camera.",
             Keys: CameraKeys, Script: BrushPastTheHead,
-            MustDiffer: [new(90, "halfspace-culling", 89, "one frame later the centre is behind the camera plane and the half-visible head is culled")]),
+            MustDiffer: [new(90, "halfspace-culling", 89, "one frame later the centre is behind the camera plane and the half-visible head is culled", MinFraction: 0.2)]),
         new("frustum-culling", "1.10.5.2", "Frustum Culling", "25 heads, the book's centre-point test", () => new FrustumCullingExample(), [0, 60, 90],
             "25 heads, each drawn only when its centre is inside the six frustum planes (the yellow side planes on the map, culled heads red): at frame 0 the heads at x = ±8 pop out though half of each is on screen.",
             Keys: CameraKeys + ", P point/sphere test", Script: WalkPastTheHead,
