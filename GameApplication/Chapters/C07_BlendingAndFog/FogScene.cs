@@ -7,13 +7,14 @@ namespace GameApplication.Chapters.C07_BlendingAndFog;
 /// <summary>
 /// 1.7.2 Fog: a row of lit red cubes receding from the camera over a large floor, with fog the colour of
 /// the sky (CadetBlue) so distant things fade into it. The book gives no demo and no values; these are the
-/// companion's: Linear from 5 to 35 units, Exp with density 0.06, Exp2 with density 0.05. Fog start and end
+/// companion's: Linear from 5 to 35 units, Exp with density 0.06, Exp2 with density 0.03 (so its curve crosses the linear one: Exp2 keeps more near the eye
+/// and still shows the far cubes that linear fog has swallowed beyond 35 units; at 0.05 the two looked alike). Fog start and end
 /// are distances from the eye (not from the near plane, as the book says). With GL's defaults (Exp,
 /// density 1, black) everything here would be almost black: e^-8 ≈ 0.0003.
 /// </summary>
 public sealed class FogScene(FogMode mode) : Game
 {
-    public const float LinearStart = 5f, LinearEnd = 35f, ExpDensity = 0.06f, Exp2Density = 0.05f;
+    public const float LinearStart = 5f, LinearEnd = 35f, ExpDensity = 0.06f, Exp2Density = 0.03f;
     public static readonly float[] FogColor = [95 / 255f, 158 / 255f, 160 / 255f, 1f]; // CadetBlue, as the clear colour
 
     public override void Initialize()

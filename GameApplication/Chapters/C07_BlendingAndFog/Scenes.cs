@@ -35,7 +35,7 @@ public static class Scenes
             "FogMode Exp, density 0.06: f = e^(-0.06 z), fog starts at the eye and thickens ever more slowly.",
             MustDiffer: [new(0, "fog-linear", 0, "exponential fog starts at the eye", MinFraction: 0.1)]),
         new("fog-exp2", "1.7.2", "Fog", "Squared exponential fog", () => new FogScene(FogMode.Exp2), [0],
-            "FogMode Exp2, density 0.05: f = e^(-(0.05 z)^2), clear near the camera, then a fast fade.",
-            MustDiffer: [new(0, "fog-linear", 0, "squared exponential fog", MinFraction: 0.005)]),
+            "FogMode Exp2, density 0.03: f = e^(-(0.03 z)^2), clearer than linear fog near the camera, then a fast fade; the far cubes that linear fog hides beyond 35 units still show faintly.",
+            MustDiffer: [new(0, "fog-linear", 0, "squared exponential fog keeps the near floor clearer and still shows the far cubes", MinFraction: 0.02)]),
     ];
 }
