@@ -54,6 +54,39 @@ public class PrimitiveSceneTests
         Assert.That(scene.Found, Is.EqualTo(new[] { ErrorCode.InvalidValue, ErrorCode.InvalidOperation }));
     }
 
+    /// <summary>Smoothing without blending draws the fan in two colours; blended, its edges are partly covered pixels
+    /// between CadetBlue and white.</summary>
+    [Test]
+    public void ErrorsAndHintsFanHasSoftEdges()
+    {
+        var image = TestRender.Frame("errors-and-hints", 0);
+        int white = 0, between = 0;
+        for (int y = 0; y < image.Height; y++)
+            for (int x = 0; x < image.Width; x++)
+            {
+                var (r, _, _, _) = image[x, y];
+                if (r >= 250) white++;
+                else if (r > Bg.R + 20) between++;
+            }
+        Assert.That(between, Is.GreaterThan(white / 2), $"{between} partly covered edge pixels beside {white} white ones: is the fan blended?");
+    }
+
+    /// <summary>The Point-mode square of polygon-modes-back shows its four corners as points of PointSize 6.</summary>
+    [Test]
+    public void BackPointModeCornersAreLargePoints()
+    {
+        var image = TestRender.Frame("polygon-modes-back", 0, TestRender.GoldenWidth, TestRender.GoldenHeight);
+        foreach (var (cx, cy) in new[] { (-0.55f, -0.15f), (-0.25f, -0.15f), (-0.55f, 0.15f), (-0.25f, 0.15f) })
+        {
+            var (px, py) = TestRender.NdcToPixel(cx, cy, TestRender.GoldenWidth, TestRender.GoldenHeight);
+            int lit = 0;
+            for (int dy = -5; dy <= 5; dy++)
+                for (int dx = -5; dx <= 5; dx++)
+                    if (image[px + dx, py + dy].R == 255) lit++;
+            Assert.That(lit, Is.InRange(25, 49), $"corner ({cx}, {cy}) near pixel ({px}, {py}): {lit} white pixels, a 6-px point has 36");
+        }
+    }
+
     [Test]
     public void TwoPointsShowTwoWhitePixels()
     {

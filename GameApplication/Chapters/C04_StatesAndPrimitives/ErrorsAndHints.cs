@@ -7,7 +7,7 @@ namespace GameApplication.Chapters.C04_StatesAndPrimitives;
 /// 1.4.2 Errors and Hints. A bad value sets GL's error flag and the call does nothing; no exception is
 /// thrown. Initialize makes two mistakes on purpose and after each reads the flag until it says NoError
 /// (it is sticky) and prints what it found. Render asks for the nicest line smoothing and draws a fan of
-/// smoothed lines; whether the hint changes anything is up to the implementation.
+/// smoothed, blended 2-px lines; whether the hint changes anything is up to the implementation.
 /// </summary>
 public sealed class ErrorsAndHints : Game
 {
@@ -41,7 +41,12 @@ public sealed class ErrorsAndHints : Game
 
     public override void Render()
     {
+        // Smoothing writes each edge pixel's coverage to alpha; only blending turns that into a soft edge
+        // (as line-smooth shows in 1.4.6): without it the fan is drawn in two colours, jagged.
         GL.Enable(EnableCap.LineSmooth);
+        GL.Enable(EnableCap.Blend);
+        GL.BlendFunc(BlendingFactorSrc.SrcAlpha, BlendingFactorDest.OneMinusSrcAlpha);
+        GL.LineWidth(2.0f);
         GL.Begin(PrimitiveType.Lines);
         for (int i = 0; i < 8; ++i)
         {
@@ -50,6 +55,9 @@ public sealed class ErrorsAndHints : Game
             GL.Vertex3(0.9f * (float)Math.Cos(angle), -0.8f + 1.5f * (float)Math.Sin(angle), 0.0f);
         }
         GL.End();
+        GL.LineWidth(1.0f);
+        GL.BlendFunc(BlendingFactorSrc.One, BlendingFactorDest.Zero);
+        GL.Disable(EnableCap.Blend);
         GL.Disable(EnableCap.LineSmooth);
     }
 }

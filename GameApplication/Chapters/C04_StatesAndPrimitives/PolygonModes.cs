@@ -9,7 +9,7 @@ namespace GameApplication.Chapters.C04_StatesAndPrimitives;
 /// each call changes only the faces it names, so the modes accumulate from square to square.
 /// With <c>clockwise: false</c> the squares are counter-clockwise (front-facing): outline, outline (the
 /// front is still Line), filled, filled (Back Line leaves the front at Fill), outline. With
-/// <c>clockwise: true</c> the same squares face away: filled (back is still Fill), four corner points,
+/// <c>clockwise: true</c> the same squares face away: filled (back is still Fill), four corner points (6 px, PointSize),
 /// filled, outline, outline. The modes are reset to Fill at the start and end of each frame.
 /// </summary>
 public sealed class PolygonModes(bool clockwise = false) : Game
@@ -26,6 +26,7 @@ public sealed class PolygonModes(bool clockwise = false) : Game
     public override void Render()
     {
         GL.PolygonMode(MaterialFace.FrontAndBack, PolygonMode.Fill);
+        GL.PointSize(6.0f); // Point mode draws each vertex as a point: at 1 px the four corners are hard to see
         const float half = 0.15f;
         for (int i = 0; i < Modes.Length; ++i)
         {
@@ -49,5 +50,6 @@ public sealed class PolygonModes(bool clockwise = false) : Game
             GL.End();
         }
         GL.PolygonMode(MaterialFace.FrontAndBack, PolygonMode.Fill);
+        GL.PointSize(1.0f);
     }
 }
