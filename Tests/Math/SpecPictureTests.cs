@@ -95,8 +95,8 @@ public class SpecPictureTests
         AssertPixel((154, 204), Pixel(pv, new Vector3(-10, 0, 9.5f)), "far corner", 0.5f);
         Matrix4 red = Matrix4.Translate(new Vector3(-2, 1, 3)) * Matrix4.AngleAxis(45.0f, 1.0f, 0.0f, 0.0f) * Matrix4.Scale(new Vector3(0.5f, 0.5f, 0.5f));
         AssertBox((237, 195, 306, 264), CubeBox(pv * red), "red cube");
-        Matrix4 green = Matrix4.Translate(new Vector3(5, 3, -4)) * Matrix4.AngleAxis(45.0f, 0.0f, 1.0f, 0.0f) * Matrix4.Scale(new Vector3(0.5f, 0.5f, 0.5f));
-        AssertBox((729, 143, 907, 277), CubeBox(pv * green), "green cube");
+        Matrix4 green = Matrix4.Translate(new Vector3(2, 2, -4)) * Matrix4.AngleAxis(45.0f, 0.0f, 1.0f, 0.0f) * Matrix4.Scale(new Vector3(0.5f, 0.5f, 0.5f));
+        AssertBox((605, 189, 706, 274), CubeBox(pv * green), "green cube, wholly on screen");
     }
 
     [Test]

@@ -8,7 +8,7 @@ namespace GameApplication.Chapters.C05_Transformations;
 /// (0.2, 0, -0.25). Right half: the same four calls reversed (Scale, Rotate Y, Rotate X, Translate):
 /// now the translation is applied to the vertices first and then rotated and scaled with them, so the
 /// cube ends up 0.05 × as far out, next to the origin. The cube is drawn 0.15 in size so it shows; each
-/// half is its own viewport.
+/// half is its own square viewport.
 /// </summary>
 public sealed class FunctionOrder : MatrixScene
 {
@@ -26,7 +26,9 @@ public sealed class FunctionOrder : MatrixScene
         int half = Width / 2;
         for (int side = 0; side < 2; ++side)
         {
-            GL.Viewport(side * half, 0, half, Height);
+            // A square viewport: with no projection the -1..1 box fills it, so a half-width, full-height one would
+            // squash the picture 2:1.
+            GL.Viewport(side * half, (Height - half) / 2, half, half);
             GL.MatrixMode(MatrixMode.Modelview);
             GL.LoadIdentity();
             LookAt(0.5f, 0.5f, 0.5f, 0.0f, 0.0f, 0.0f, 0.0f, 1.0f, 0.0f);

@@ -48,7 +48,7 @@ public sealed class MatrixDemo1Custom : MatrixScene
         {
             Matrix4 scale = Matrix4.Scale(new Vector3(0.5f, 0.5f, 0.5f));
             Matrix4 rotation = Matrix4.AngleAxis(45.0f, 0.0f, 1.0f, 0.0f);
-            Matrix4 translation = Matrix4.Translate(new Vector3(5, 3, -4));
+            Matrix4 translation = Matrix4.Translate(new Vector3(2, 2, -4));
             Matrix4 model = translation * rotation * scale;
             GL.MultMatrix(Matrix4.Transpose(model).Matrix);
             DrawCube();

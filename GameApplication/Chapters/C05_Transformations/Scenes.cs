@@ -59,7 +59,7 @@ public static class Scenes
             "Exercise: add Earth and its moon to the sun/Mars/Phobos/Deimos hierarchy. Reference: each child is pushed inside its parent's frame, so Phobos and Deimos sit around Mars, the Moon around Earth.",
             IsExercise: true),
         new("matrix-demo", "1.5.10", "Custom Matrices", "MatrixDemo1 with GL matrices", () => new MatrixDemo1(), [0],
-            "Camera at (10, 4, 0): a red cube at (-2, 1, 3) rotated 45° about X at half size, and a green one at (5, 3, -4) rotated 45° about Y, built with GL.Translate/Rotate/Scale."),
+            "Camera at (10, 4, 0): a red cube at (-2, 1, 3) rotated 45° about X at half size, and a green one at (2, 2, -4) rotated 45° about Y, built with GL.Translate/Rotate/Scale."),
         new("matrix-demo-custom", "1.5.10", "Custom Matrices", "MatrixDemo1 with our Matrix4", () => new MatrixDemo1Custom(), [0],
             "The same two cubes with model = translation * rotation * scale from our Matrix4, transposed and given to GL.MultMatrix: identical to matrix-demo.",
             SameAs: new("matrix-demo", "our Matrix4 gives GL the same matrices as GL.Translate/Rotate/Scale")),
