@@ -28,7 +28,7 @@ public static class Scenes
             "The same cube from a vertex buffer and an index buffer in GPU memory, drawn with byte offsets; identical to the vertex-array cube.",
             IsExercise: true, SameAs: new("draw-elements-cube", "the book's exercise: the final image must look identical to the vertex-array cube's")),
         new("obj-model", "1.10.3.2", "Test it", "OBJLoadingExample", () => new OBJLoadingExample(), [300, 360],
-            "The project's stand-in for the book's monkey (eyes, brow, muzzle and ears), read from Assets/Meshes/test_object.obj into one VBO, lit green, the camera orbiting at 30°/s from behind the head (frame 0) round to its face (frame 360)."),
+            "The project's stand-in for the book's monkey (eyes, brow, muzzle and ears), read from Assets/Meshes/test_object.obj into one VBO, lit green, the camera orbiting at 30°/s from behind the head: frame 300 sees it from the front left, frame 360 face on."),
         new("textured-model", "1.10.4.4", "Sample Usage", "TexturedModel", () => new TexturedModelExample(), [0, 60],
             "Two TexturedModels of one textured OBJ cube (quads, v/vt/vn) with the taxi texture: MeshManager and TextureManager each hold one copy with two references."),
         new("camera", "1.10.5", "Implementing a camera", "CameraExample", () => new CameraExample(), [0, 30, 60],
@@ -42,8 +42,9 @@ public static class Scenes
             "25 heads, each drawn only when its centre is inside the six frustum planes (the yellow side planes on the map, culled heads red): at frame 0 the heads at x = ±8 pop out though half of each is on screen.",
             Keys: CameraKeys + ", P point/sphere test", Script: WalkPastTheHead,
             MustDiffer: [new(0, "frustum-culling-sphere", 0, "the centre-point test culls the front row's outer heads that are half on screen; the sphere test keeps them")]),
-        new("frustum-culling-sphere", "1.10.5.2", "Frustum Culling", "25 heads, bounding spheres", () => new FrustumCullingExample(sphereTest: true), [0, 90],
-            "The same walk, testing each head's bounding sphere against the planes instead of its centre: a head is culled only when none of it can be on screen, so nothing pops at the edges.",
-            Keys: CameraKeys + ", P point/sphere test", Script: WalkPastTheHead),
+        new("frustum-culling-sphere", "1.10.5.2", "Frustum Culling", "25 heads, bounding spheres", () => new FrustumCullingExample(sphereTest: true), [0, 60],
+            "The same walk, testing each head's bounding sphere against the planes instead of its centre: a head is culled only when none of it can be on screen, so nothing pops at the edges (frame 60: the head at the left edge that the centre test drops is still drawn).",
+            Keys: CameraKeys + ", P point/sphere test", Script: WalkPastTheHead,
+            MustDiffer: [new(60, "frustum-culling", 60, "walking on, the sphere test keeps the head at the left edge that the centre-point test drops")]),
     ];
 }
