@@ -87,6 +87,24 @@ public class PrimitiveSceneTests
         }
     }
 
+    /// <summary>What point-sizes' Teaches says: sizes 0.5..7.5 draw squares of 1, 1, 2, 3, 4, 5, 6 and 7 pixels.</summary>
+    [Test]
+    public void PointSizesDrawTheWidthsTheSceneNames()
+    {
+        var image = TestRender.Frame("point-sizes", 0, TestRender.GoldenWidth, TestRender.GoldenHeight);
+        var widths = new List<int>();
+        for (int x = 0; x < image.Width; x++)
+        {
+            int tallest = 0; // a point's width is its height: the longest white column run near the row y = 0
+            for (int y = 280; y < 320; y++)
+                if (image[x, y].R == 255) tallest++;
+            if (tallest == 0) continue;
+            if (x == 0 || Enumerable.Range(280, 40).All(y => image[x - 1, y].R != 255)) widths.Add(0);
+            widths[^1]++;
+        }
+        Assert.That(widths, Is.EqualTo(new[] { 1, 1, 2, 3, 4, 5, 6, 7 }));
+    }
+
     [Test]
     public void TwoPointsShowTwoWhitePixels()
     {

@@ -21,7 +21,7 @@ public static class Scenes
         new("points-two", "1.4.5", "Points", "Two points, one draw call", () => new TwoPoints(), [0],
             "Two vertices in one Begin/End block (one draw call): white pixels at the centre and at (0, 0.5). The book's second point, at y = 1, is on the top edge and would not show."),
         new("point-sizes", "1.4.5", "Points", "Point sizes", () => new PointSizes(), [0],
-            "PointSize 0.5, 1.5, ... 7.5 along y = 0 from the left edge: eight squares rounding to 1..8 pixels."),
+            "PointSize 0.5, 1.5, ... 7.5 along y = 0 from the left edge: eight squares of 1, 1, 2, 3, 4, 5, 6 and 7 pixels (Mesa draws a size n + 0.5 as n pixels, and never less than 1)."),
         new("line", "1.4.6", "Lines", "One line", () => new SingleLine(), [0],
             "A Lines primitive from (-2,-1) to (2,1), clipped to the screen: a diagonal through the centre."),
         new("lines-stipple", "1.4.6", "Lines", "Line widths and stipple", () => new LinesStipple(), [0],

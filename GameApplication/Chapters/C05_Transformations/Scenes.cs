@@ -75,7 +75,7 @@ public static class Scenes
             "Mr.Roboto's Perspective built on our Matrix4.Frustum and his camera from our Matrix4.LookAt, both through GL.MultMatrix: identical to mr-roboto.",
             SameAs: new("mr-roboto", "Matrix4.Frustum and Matrix4.LookAt equal the GL helpers")),
         new("own-stack", "1.5.10.2", "Make your own stack", "The stack example with GL's stack", () => new OwnStack(), [0],
-            "The book's MatrixStack example written with GL.PushMatrix/PopMatrix: camera (-5, 5, -2), two coinciding cubes (red, green) and a blue sub-cube placed relative to the green one."),
+            "The book's MatrixStack example written with GL.PushMatrix/PopMatrix: camera (-5, 5, -2), a red cube at (-2, 1, 3) (screen right), a green one at (2, 1, -3) (left; the book places both at (-2, 1, 3), where they coincide) and a small blue sub-cube placed relative to the green one."),
         new("own-stack-custom", "1.5.10.2", "Make your own stack", "The stack example with our MatrixStack", () => new OwnStackCustom(), [0],
             "The same with our MatrixStack: Push, Mul(T*R*S), GL.LoadMatrix(stack.OpenGL), draw, Pop: identical to own-stack.",
             SameAs: new("own-stack", "MatrixStack does what GL's matrix stack does")),
