@@ -61,4 +61,32 @@ public class ShadowsMotionBlurTests
             Pixels.AssertColor(blurred, p.X, p.Y, Pixels.CadetBlue, 0, "the six-frame average has nothing nine frames back");
         });
     }
+
+    /// <summary>The new frame is drawn over the faded old one: the ball where it is now is its full colour.</summary>
+    [Test]
+    public void TheTrailsNewestBallIsSolid()
+    {
+        var trail = TestRender.Frame("motion-blur-trail", Frame);
+        Pixels.AssertColor(trail, BallPixel(0).X, BallPixel(0).Y, Ball, 2, "the ball now, over its trail");
+    }
+
+    /// <summary>
+    /// With sub-frame pictures the smear has no steps a student sees: along the path from now to five frames back the
+    /// coverage of the ball (how far each pixel is from the sky) changes by one picture's share at a time (1/24 of
+    /// the ball's contrast, about 7 levels), not by the 1/6 (about 27) at each edge of six discs one frame apart.
+    /// </summary>
+    [Test]
+    public void TheAccumulatedBlurSmearsWithoutDiscs()
+    {
+        var blurred = TestRender.Frame("motion-blur", Frame);
+        var (a, b) = (BallPixel(0), BallPixel(5));
+        var coverage = new List<int>();
+        for (int i = 0; i <= 40; i++)
+        {
+            int x = a.X + (b.X - a.X) * i / 40, y = a.Y + (b.Y - a.Y) * i / 40;
+            coverage.Add(Distance(blurred, (x, y), Pixels.CadetBlue));
+        }
+        var steps = coverage.Zip(coverage.Skip(1), (p, q) => Math.Abs(q - p)).Where(d => d > 12).ToList();
+        Assert.That(steps, Is.Empty, "coverage along the smear (newest first): " + string.Join(", ", coverage));
+    }
 }

@@ -11,21 +11,21 @@ public enum MotionBlurMode
 {
     /// <summary>The accumulation buffer: the last N frames, each weighted 1/N.</summary>
     Accumulation,
-    /// <summary>The cheap alternative: the previous frame drawn again at 80 % over the new one.</summary>
+    /// <summary>The cheap alternative: the previous frame drawn again at 80 %, the new one over it.</summary>
     PreviousFrame,
 }
 
 /// <summary>
 /// 1.11.14 Motion Blur with the accumulation buffer. The scene is drawn at the times of the last N frames,
-/// oldest first; <c>GL.Accum(Load, 1/N)</c> takes the first picture, <c>GL.Accum(Accum, 1/N)</c> adds each
-/// next one, and <c>GL.Accum(Return, 1)</c> writes the average back to the colour buffer. Whatever moves is
+/// oldest first, <see cref="SubSteps"/> pictures a frame; <c>GL.Accum(Load, w)</c> takes the first picture,
+/// <c>GL.Accum(Accum, w)</c> adds each next one (w = 1 / the number of pictures), and <c>GL.Accum(Return, 1)</c> writes the average back to the colour buffer. Whatever moves is
 /// smeared along its path, whatever stands still (the head) stays sharp. N is 1 (no blur) or 3–8.
 /// <para>The book says the GL spec guarantees "at least 3" frames: it does not. The accumulation buffer holds
 /// one picture, of a precision the context has (OpenGL 1.x may give none at all; here 16 bits a channel), and
 /// any number of frames can be added with weights that sum to 1 — the limit is the precision (8 frames of
 /// 1/8 lose 3 bits), not a count.</para>
 /// <para>The cheap alternative the book mentions: keep the last frame in a texture (<c>CopyTexSubImage2D</c>)
-/// and draw it at 80 % opacity over the next one, so every older frame fades by 0.8 a frame. A frame here must
+/// and draw it at 80 % opacity under the next one, so every older frame fades by 0.8 a frame. A frame here must
 /// not depend on what was rendered before it (the offscreen host renders only the frames it keeps), so the
 /// scene replays the last 16 frames through that loop; in a game it costs one copy and one quad a frame.</para>
 /// </summary>
@@ -33,6 +33,8 @@ public class MotionBlur(int frames = 6, MotionBlurMode mode = MotionBlurMode.Acc
 {
     public const float FrameTime = 1.0f / 60.0f;
     public const int TrailFrames = 16;
+    /// <summary>Pictures accumulated per frame of exposure.</summary>
+    public const int SubSteps = 4;
     public const float TrailOpacity = 0.8f;
     public static readonly Vector3 Eye = new(0, 4.0f, 6.0f), Target = new(0, 0.3f, 0);
     public static readonly (float R, float G, float B) BallColour = (1.0f, 0.9f, 0.2f);
@@ -103,12 +105,15 @@ public class MotionBlur(int frames = 6, MotionBlurMode mode = MotionBlurMode.Acc
             DrawScene(time);
             return;
         }
-        for (int i = Frames - 1; i >= 0; i--)
+        // The ball moves 0.2 units a frame, so N pictures one frame apart show as N discs (strobing); SubSteps
+        // pictures per frame, each at 1/(N·SubSteps), spread the same exposure into a smear.
+        int pictures = Frames * SubSteps;
+        for (int i = pictures - 1; i >= 0; i--)
         {
             GL.Clear(ClearBufferMask.ColorBufferBit | ClearBufferMask.DepthBufferBit);
-            DrawScene(time - i * FrameTime);
-            // The first picture replaces what the buffer held; the others are added, each at 1/N.
-            GL.Accum(i == Frames - 1 ? AccumOp.Load : AccumOp.Accum, 1.0f / Frames);
+            DrawScene(time - i * FrameTime / SubSteps);
+            // The first picture replaces what the buffer held; the others are added, each at 1/pictures.
+            GL.Accum(i == pictures - 1 ? AccumOp.Load : AccumOp.Accum, 1.0f / pictures);
         }
         GL.Accum(AccumOp.Return, 1.0f);
     }
@@ -117,9 +122,11 @@ public class MotionBlur(int frames = 6, MotionBlurMode mode = MotionBlurMode.Acc
     {
         for (int k = TrailFrames - 1; k >= 0; k--)
         {
+            // The old frame first, faded to 80 % over the clear colour, then the new frame over it: the ball's
+            // newest position is solid and its older ones fade behind it.
             GL.Clear(ClearBufferMask.ColorBufferBit | ClearBufferMask.DepthBufferBit);
-            DrawScene(time - k * FrameTime);
             if (k < TrailFrames - 1) DrawPreviousFrame();
+            DrawScene(time - k * FrameTime);
             GL.BindTexture(TextureTarget.Texture2D, previousFrame);
             GL.CopyTexSubImage2D(TextureTarget.Texture2D, 0, 0, 0, 0, 0, Width, Height);
             GL.BindTexture(TextureTarget.Texture2D, 0);
