@@ -66,6 +66,23 @@ public sealed class TextureDemoTests
         Assert.That(linear.Except(texels).Count(), Is.GreaterThan(50), "Linear: blends between texels");
     }
 
+    /// <summary>The bottom row is minified about 10 texels to a pixel: Nearest shows only texel colours (black and white
+    /// moiré); LinearMipmapLinear reads a small level and is an even grey.</summary>
+    [Test]
+    public void MinifiedNearestAliasesAndMipmappedIsGrey()
+    {
+        var image = TestRender.Frame("texture-filters", 0);
+        float size = Math.Min(400 * 0.42f, 300 * 0.44f), width = (2 * size + 16 - 2 * 8) / 3;
+        int left = (int)(400 / 2f - size - 8), top = (int)(300 / 2f + 6) + 2, inner = (int)size - 4;
+        var checker = Colours(Asset("checker.png"), 0, 0, 64, 64);
+        var nearest = Colours(image, left + 2, top, (int)width - 4, inner);
+        Assert.That(nearest.Except(checker), Is.Empty, "Nearest: every pixel is one texel's colour");
+        Assert.That(nearest.Count, Is.GreaterThan(1), "Nearest: both colours of the checker");
+        var mipmapped = Colours(image, left + (int)(2 * (width + 8)) + 2, top, (int)width - 4, inner);
+        int spread = mipmapped.Max(c => c.Item1) - mipmapped.Min(c => c.Item1);
+        Assert.That(spread, Is.LessThan(64), $"LinearMipmapLinear: an even grey, but the reds span {spread} levels");
+    }
+
     [Test]
     public void MipmapsCalmTheDistantFloor()
     {

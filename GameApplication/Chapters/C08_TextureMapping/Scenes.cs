@@ -18,8 +18,8 @@ public static class Scenes
     [
         new("texture-objects", "1.8.4", "Texture Binding", "Texture objects, binding and deleting", () => new TextureObjects(), [0],
             "LoadGLTexture in Initialize, bind before drawing, DeleteTexture in Shutdown: taxi (Nearest), checkerboard (Linear), the taxi modulated by blue, and a quad with texture 0 bound showing its vertex colour."),
-        new("texture-filters", "1.8.6", "Min & Mag Filters", "Nearest and Linear side by side", () => new TextureFilters(), [0],
-            "Left Nearest, right Linear; top: the taxi's cab magnified (square texels vs blur); bottom: the checkerboard minified (broken pattern vs softer aliasing)."),
+        new("texture-filters", "1.8.6", "Min & Mag Filters", "Nearest, Linear and a mipmapped filter side by side", () => new TextureFilters(), [0],
+            "Top, Nearest then Linear: the taxi's cab magnified (square texels vs blur). Bottom, Nearest, Linear, LinearMipmapLinear: the checkerboard minified about 10 texels to a pixel; Nearest and Linear both break it into black-and-white moiré, only the mipmapped filter gives the even grey it averages to (the panels are not labelled: the order is the text's)."),
         Planes("textured-planes-1-grid", () => new TexturedPlanes(), "Textured planes S1: the grid",
             "The solid grid from (-7,5,-7), drawn without depth test: the diamond floor with the axes at the centre."),
         Planes("textured-planes-2-white-quad", () => new TexturedPlanesWhiteQuad(), "Textured planes S2: a white quad",
