@@ -25,7 +25,7 @@ public static class CheckCommand
     {
         var ids = new Argument<string[]>("exercise-ids") { Description = "Exercise ids (`list` marks them *exercise).", Arity = ArgumentArity.ZeroOrMore };
         var all = new Option<bool>("--all") { Description = "Check every exercise of the catalogue." };
-        var assembly = new Option<string?>("--assembly") { Description = "The student's built .dll with [Exercise(\"<id>\")] Game classes; default: the in-tree starters of GameApplication/Exercises." };
+        var assembly = new Option<string?>("--assembly") { Description = "The student's built .dll with [Exercise(\"<id>\")] Game classes; default: the repository's student project, Exercises/ (MyExercises.dll)." };
         var reference = new Option<bool>("--reference") { Description = "Check the reference solutions against themselves (every one must pass)." };
         var outDir = new Option<string>("--out") { Description = "Folder for the HTML report (index.html, summary.csv and the PNGs); an earlier report in it is replaced.", DefaultValueFactory = _ => DefaultOut };
         var timeout = OptionValues.Seconds("--timeout", "Time one exercise may take for all its frames before its process is killed",
@@ -47,8 +47,15 @@ public static class CheckCommand
     /// <summary>The exercises of the catalogue, in book order.</summary>
     public static IReadOnlyList<SceneInfo> Exercises => SceneCatalog.All.Where(s => s.IsExercise).ToList();
 
-    /// <summary>The in-tree starters: GameApplication's own [Exercise] classes.</summary>
-    public static Assembly StarterAssembly => typeof(CheckCommand).Assembly;
+    /// <summary>
+    /// The repository's student project (Exercises/, MyExercises.dll), which the application's build copies to
+    /// exercises/ beside itself: what `check` and `window --student` take when no --assembly is given. It is loaded
+    /// as any student's assembly is; the application never compiles against it.
+    /// </summary>
+    public static string StarterAssemblyPath => Path.Combine(AppContext.BaseDirectory, "exercises", "MyExercises.dll");
+
+    /// <summary>The repository's student project, loaded (see <see cref="StarterAssemblyPath"/>).</summary>
+    public static Assembly StarterAssembly => ExerciseDiscovery.LoadAssembly(StarterAssemblyPath);
 
     public static int Run(string[] ids, bool all, string? assemblyPath, bool reference, string outDir, IsolationLimits limits,
         Isolation isolation, TextWriter stdout, TextWriter stderr)
@@ -60,7 +67,10 @@ public static class CheckCommand
         if (exercises.Count == 0) throw new UserError("the catalogue has no exercises yet");
         if (assemblyPath != null) ExerciseDiscovery.CheckStudentAssembly(assemblyPath);
         CheckReport.Prepare(OptionValues.CheckOutput("--out", outDir, isFolder: true));
-        var results = CheckOne(exercises, assemblyPath, reference, outDir, new References(exercises, limits.Timeout), limits, isolation, stdout, stderr, out string page);
+        // A class still as the starter left it needs no reference to fail.
+        IReadOnlyDictionary<string, string> unchanged = reference ? new Dictionary<string, string>() : StarterFingerprint.Unchanged(assemblyPath ?? StarterAssemblyPath);
+        var references = new References([.. exercises.Where(e => !unchanged.ContainsKey(e.Id))], limits.Timeout);
+        var results = CheckOne(exercises, assemblyPath, reference, outDir, references, limits, isolation, stdout, stderr, out string page);
         int passed = results.Count(r => r.Passed);
         string who = reference ? "the reference solutions" : assemblyPath != null ? Path.GetFileName(assemblyPath) : "the in-tree starters";
         stdout.WriteLine($"{passed} of {results.Count} passed ({who}); report: {page}");
@@ -94,16 +104,32 @@ public static class CheckCommand
             }
             else
             {
-                var students = new StudentProcesses(assemblyPath, limits, isolation);
-                progress.Working(exercises[0].Id);
-                students.Run([.. exercises.Select(e => e.Id)], outcome =>
+                // A class still as the starter left it fails without being run; the others render in the student's process.
+                var unchanged = StarterFingerprint.Unchanged(assemblyPath ?? StarterAssemblyPath);
+                foreach (var exercise in exercises.Where(e => unchanged.ContainsKey(e.Id)))
                 {
-                    var exercise = exercises.First(e => e.Id == outcome.Id);
-                    Done(exercise, outcome.StudentName.Length > 0 ? outcome.StudentName : StudentLabel(assemblyPath), outcome.Render);
-                    if (results.Count < exercises.Count) progress.Working(exercises[results.Count].Id);
-                });
+                    results.Add(new(exercise, unchanged[exercise.Id], false, StarterFingerprint.Reason(unchanged[exercise.Id]), []));
+                    progress.Step(FormatLine(results[^1], idWidth));
+                }
+                var toRender = exercises.Where(e => !unchanged.ContainsKey(e.Id)).ToList();
+                var students = new StudentProcesses(assemblyPath, limits, isolation);
+                if (toRender.Count > 0)
+                {
+                    progress.Working(toRender[0].Id);
+                    students.Run([.. toRender.Select(e => e.Id)], outcome =>
+                    {
+                        var exercise = toRender.First(e => e.Id == outcome.Id);
+                        Done(exercise, outcome.StudentName.Length > 0 ? outcome.StudentName : StudentLabel(assemblyPath), outcome.Render);
+                        if (results.Count < exercises.Count) progress.Working(toRender[results.Count - unchanged.Count].Id);
+                    });
+                }
                 if (assemblyPath != null)
-                    strays.AddRange(students.MarkedIds.Where(id => !Exercises.Any(e => e.Id == id)).Order(StringComparer.Ordinal));
+                {
+                    IEnumerable<string> marked = toRender.Count > 0 ? students.MarkedIds : StarterFingerprint.Of(assemblyPath).Keys;
+                    strays.AddRange(marked.Where(id => !Exercises.Any(e => e.Id == id)).Order(StringComparer.Ordinal));
+                }
+                var order = exercises.Select((e, i) => (e.Id, i)).ToDictionary(x => x.Id, x => x.i, StringComparer.Ordinal);
+                results.Sort((a, b) => order[a.Exercise.Id].CompareTo(order[b.Exercise.Id]));
             }
         }
         foreach (var stray in strays)
