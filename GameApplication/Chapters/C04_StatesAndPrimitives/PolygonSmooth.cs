@@ -37,7 +37,8 @@ public sealed class PolygonSmooth : Game
         GL.Disable(EnableCap.Blend);
     }
 
-    static void DrawTriangle(float centreX)
+    /// <summary>The exercise's triangle around x = <paramref name="centreX"/> (polygon-smooth-accum draws it too).</summary>
+    internal static void DrawTriangle(float centreX)
     {
         GL.Begin(PrimitiveType.Triangles);
         GL.Vertex3(centreX - 0.4f, -0.5f, 0.0f);

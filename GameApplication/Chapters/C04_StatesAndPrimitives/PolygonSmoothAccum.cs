@@ -28,23 +28,14 @@ public sealed class PolygonSmoothAccum : Game
             GL.Clear(ClearBufferMask.ColorBufferBit);
             GL.MatrixMode(MatrixMode.Projection);
             GL.LoadIdentity();
-            DrawTriangle(-0.5f); // not shifted: every picture the same, so its average keeps the hard edge
+            PolygonSmooth.DrawTriangle(-0.5f); // not shifted: every picture the same, so its average keeps the hard edge
             GL.Translate(Jitter[i].X * 2.0f / Width, Jitter[i].Y * 2.0f / Height, 0.0f);
-            DrawTriangle(0.5f);
+            PolygonSmooth.DrawTriangle(0.5f);
             // The first picture replaces what the buffer held, the others are added, each weighted 1/8.
             GL.Accum(i == 0 ? AccumOp.Load : AccumOp.Accum, 1.0f / Jitter.Length);
         }
         GL.Accum(AccumOp.Return, 1.0f);
         GL.LoadIdentity();
         GL.MatrixMode(MatrixMode.Modelview);
-    }
-
-    static void DrawTriangle(float centreX)
-    {
-        GL.Begin(PrimitiveType.Triangles);
-        GL.Vertex3(centreX - 0.4f, -0.5f, 0.0f);
-        GL.Vertex3(centreX + 0.35f, -0.3f, 0.0f);
-        GL.Vertex3(centreX - 0.1f, 0.6f, 0.0f);
-        GL.End();
     }
 }
