@@ -8,7 +8,7 @@ public static class Scenes
 
     /// <summary>S7's cut: the part of the far house behind the near one's transparent corner, about 0.4% of the
     /// 800x600 frame (as small as in the book's Chapter7_tex7.png).</summary>
-    const double CutFraction = 0.003;
+    const double CutFraction = 0.005; // of the drawn pixels: the cut is a strip of one house (measured 0.8 %)
 
     static SceneInfo Planes(string id, Func<Game> create, string title, string teaches, bool exercise = false,
         string section = PlanesSection, string sectionTitle = PlanesTitle, LessonDifference[]? mustDiffer = null, Twin? sameAs = null) =>
@@ -18,8 +18,8 @@ public static class Scenes
     [
         new("texture-objects", "1.8.4", "Texture Binding", "Texture objects, binding and deleting", () => new TextureObjects(), [0],
             "LoadGLTexture in Initialize, bind before drawing, DeleteTexture in Shutdown: taxi (Nearest), checkerboard (Linear), the taxi modulated by blue, and a quad with texture 0 bound showing its vertex colour."),
-        new("texture-filters", "1.8.6", "Min & Mag Filters", "Nearest and Linear side by side", () => new TextureFilters(), [0],
-            "Left Nearest, right Linear; top: the taxi's cab magnified (square texels vs blur); bottom: the checkerboard minified (broken pattern vs softer aliasing)."),
+        new("texture-filters", "1.8.6", "Min & Mag Filters", "Nearest, Linear and a mipmapped filter side by side", () => new TextureFilters(), [0],
+            "Top, Nearest then Linear: the taxi's cab magnified (square texels vs blur). Bottom, Nearest, Linear, LinearMipmapLinear: the checkerboard minified about 10 texels to a pixel; Nearest and Linear both break it into black-and-white moiré, only the mipmapped filter gives the even grey it averages to (the panels are not labelled: the order is the text's)."),
         Planes("textured-planes-1-grid", () => new TexturedPlanes(), "Textured planes S1: the grid",
             "The solid grid from (-7,5,-7), drawn without depth test: the diamond floor with the axes at the centre."),
         Planes("textured-planes-2-white-quad", () => new TexturedPlanesWhiteQuad(), "Textured planes S2: a white quad",
@@ -57,6 +57,6 @@ public static class Scenes
         new("sorting-sorted", "1.8.13", "Sorting Objects", "Transparent objects sorted far to near", () => new SortingObjects(sorted: true), [0, 120],
             "Opaque pass, then the transparent render commands bubble-sorted by distance to the camera (from the inverse view matrix), furthest first: every hut shows through the others' transparent texels.",
             MustDiffer: [new(0, "sorting-unsorted", 0, "sorted far to near, no hut is cut by a nearer one drawn first"),
-                         new(120, "sorting-unsorted", 120, "sorted far to near, no hut is cut by a nearer one drawn first")]),
+                         new(120, "sorting-unsorted", 120, "sorted far to near, no hut is cut by a nearer one drawn first", MinFraction: 0.03)]),
     ];
 }
