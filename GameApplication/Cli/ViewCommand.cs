@@ -41,7 +41,7 @@ public static class ViewCommand
         if (output == null)
         {
             using var window = MainGameWindow.Open(scene);
-            stdout.WriteLine($"Keys: {scene.Keys}; {MainGameWindow.HostKeys}");
+            stdout.WriteLine($"Keys: {scene.Keys}; {WindowExtras.HostControls.KeysLine}");
             window.Run(60.0);
             return 0;
         }

@@ -45,7 +45,7 @@ public static class WindowCommand
         }
         if (frames == null) return RunUntilClosed(Open(), stdout);
         using var window = Open();
-        var image = window.RunFrames(frames.Value, null, view);
+        var image = WindowExtras.ScriptedFrames.Run(window, frames.Value, null, view);
         Png.Write(screenshot!, image);
         stdout.WriteLine(screenshot);
         return 0;
@@ -54,7 +54,7 @@ public static class WindowCommand
     static int RunUntilClosed(MainGameWindow opened, TextWriter stdout)
     {
         using var window = opened;
-        stdout.WriteLine($"Keys: {MainGameWindow.HostKeys}");
+        stdout.WriteLine($"Keys: {WindowExtras.HostControls.KeysLine}");
         window.Run(60.0);
         return 0;
     }

@@ -1,6 +1,7 @@
 using GameApplication.Grading;
 using GameFramework;
 using GameFramework.Hosting;
+using GameFramework.Imaging;
 using OpenTK.Graphics;
 
 namespace GameApplication.Overlay;
@@ -13,14 +14,14 @@ public enum CompareView { Student, Reference, Side, Diff }
 /// <c>--student</c>): each scene in its own GL context on the window, with its own texture and mesh managers,
 /// both updated by the same fixed steps with the same input so they stay in sync.
 /// </summary>
-public sealed class Comparison(SceneInfo exercise, ExerciseImplementation student)
+public sealed class Comparison(SceneInfo exercise, ExerciseImplementation student) : IDisposable
 {
     public SceneInfo Exercise { get; } = exercise;
     public ExerciseImplementation Student { get; } = student;
     public CompareView View { get; set; } = CompareView.Student;
 
-    public IGraphicsContext? ReferenceContext { get; set; }
-    public SceneDriver? Reference { get; set; }
+    IGraphicsContext? ReferenceContext;
+    SceneDriver? Reference;
     public TextureManager StudentTextures { get; } = new();
     public TextureManager ReferenceTextures { get; } = new();
     public MeshManager StudentMeshes { get; } = new();
@@ -49,6 +50,72 @@ public sealed class Comparison(SceneInfo exercise, ExerciseImplementation studen
         _ => string.Create(System.Globalization.CultureInfo.InvariantCulture,
             $"{Exercise.Id}: DIFF, magenta where they differ ({DifferingFraction * 100 ?? 0:0.###} % of pixels)  F7 single"),
     };
+
+    /// <summary>The reference in a second GL context on the window, updated after every step of the student's.</summary>
+    public void StartReference(MainGameWindow window, FixedStepLoop loop)
+    {
+        ReferenceContext ??= new GraphicsContext(MainGameWindow.Mode, window.WindowInfo);
+        Activate(window, reference: true);
+        var reference = new SceneDriver(Exercise.Create());
+        reference.Start(window.ClientSize.Width, window.ClientSize.Height);
+        Reference = reference;
+        Activate(window, reference: false);
+        loop.Stepped += input =>
+        {
+            Activate(window, reference: true);
+            reference.Update(FixedStepLoop.Timestep, input);
+            Activate(window, reference: false);
+        };
+        Console.WriteLine($"  student: {Student.Name}; F6 flips to the reference, F7 shows both side by side or their diff");
+    }
+
+    public void StopReference(MainGameWindow window)
+    {
+        if (Reference == null) return;
+        Activate(window, reference: true);
+        Reference.Stop();
+        Reference = null;
+        Activate(window, reference: false);
+    }
+
+    public void Resize(MainGameWindow window, int width, int height)
+    {
+        if (Reference == null) return;
+        Activate(window, reference: true);
+        Reference.Resize(width, height);
+        Activate(window, reference: false);
+    }
+
+    /// <summary>Makes the student's (the window's own) or the reference's context current, with its texture and mesh managers.</summary>
+    public void Activate(MainGameWindow window, bool reference)
+    {
+        if (reference) ReferenceContext!.MakeCurrent(window.WindowInfo);
+        else window.MakeCurrent();
+        TextureManager.Use(reference ? ReferenceTextures : StudentTextures);
+        MeshManager.Use(reference ? ReferenceMeshes : StudentMeshes);
+    }
+
+    /// <summary>Draws what <see cref="View"/> asks for: the student's frame, the reference's, both side by side, or their diff.</summary>
+    public void Render(MainGameWindow window, int w, int h, Action<SceneDriver, string> render, Action<IReadOnlyList<(RgbaImage Image, int X, int Y, float Scale)>> drawImages)
+    {
+        if (View != CompareView.Reference) render(window.Loop!.Driver, Exercise.Id);
+        if (View == CompareView.Student) return;
+        var student = View == CompareView.Reference ? null : FrameCapture.Read(w, h);
+        Activate(window, reference: true);
+        render(Reference!, $"{Exercise.Id} (reference)");
+        var reference = View == CompareView.Reference ? null : FrameCapture.Read(w, h);
+        Activate(window, reference: false);
+        if (View == CompareView.Side)
+            drawImages([(student!, 0, h / 4, 0.5f), (reference!, w / 2, h / 4, 0.5f)]);
+        else if (View == CompareView.Diff)
+        {
+            var diff = ImageDiff.Compare(reference!, student!);
+            DifferingFraction = diff.Fraction;
+            drawImages([(diff.DiffImage ?? student!, 0, 0, 1f)]);
+        }
+    }
+
+    public void Dispose() => ReferenceContext?.Dispose();
 
     public static CompareView ParseView(string text) => text.ToLowerInvariant() switch
     {

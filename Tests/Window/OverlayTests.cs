@@ -15,7 +15,7 @@ public class OverlayTests
     const int W = 800, H = 600;
 
     static IReadOnlyList<OverlayLine> HelpFor(SceneInfo scene, int frame, OverlayText overlay) =>
-        HelpScreen.Lines(scene, "1/2", new HostStatus(frame, 60, Paused: true, SlowMotion: true), MainGameWindow.HostKeyTable, overlay.Columns(W));
+        HelpScreen.Lines(scene, "1/2", new HostStatus(frame, 60, Paused: true, SlowMotion: true), GameApplication.WindowExtras.HostControls.KeyTable, overlay.Columns(W));
 
     // Scenes that leave much state on: textures and blending (UI, houses), lights, fog, particles, split viewports,
     // a culling exercise, vertex buffers.
@@ -113,7 +113,7 @@ public class OverlayTests
     public void EveryCatalogueTextIsInTheFont()
     {
         var missing = SceneCatalog.All.SelectMany(s => (s.Section + s.SectionTitle + s.Title + s.Teaches + s.Keys).ToCharArray())
-            .Concat(MainGameWindow.HostKeyTable.SelectMany(k => k.Keys + k.Does))
+            .Concat(GameApplication.WindowExtras.HostControls.KeyTable.SelectMany(k => k.Keys + k.Does))
             .Where(c => OverlayText.CellOf(c) == OverlayText.CellOf('?') && c != '?').Distinct().ToArray();
         Assert.That(missing, Is.Empty, "characters the overlay would show as '?'");
     }

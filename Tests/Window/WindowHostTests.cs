@@ -95,7 +95,7 @@ public class WindowHostTests
             foreach (Match m in Regex.Matches(File.ReadAllText(file), @"\bKey\.(\w+)")) sceneKeys.Add(m.Groups[1].Value);
         }
         Assert.That(sceneKeys, Does.Contain("Space").And.Contain("A"), "the scan finds the scenes' keys");
-        var hostKeys = MainGameWindow.HostOnlyKeys.Select(k => k.ToString()).Append("Right");
+        var hostKeys = GameApplication.WindowExtras.HostControls.HostOnlyKeys.Select(k => k.ToString()).Append("Right");
         Assert.That(sceneKeys.Intersect(hostKeys), Is.Empty, "keys both a scene and the window would act on");
         Assert.That(SceneCatalog.All.Select(s => s.Keys).Where(k => Regex.IsMatch(k, @"\b(F\d+|Tab|PageUp|PageDown|Pause|Right)\b|(^|[\s,;:/])\.($|[\s,;:/])")), Is.Empty,
             "a scene's documented keys name a window key");
@@ -127,7 +127,7 @@ public class WindowHostTests
     public void HelpShowsSectionSceneTeachesKeysAndStatus()
     {
         var scene = SceneCatalog.Find("culling");
-        var lines = HelpScreen.Lines(scene, "15/140", new HostStatus(42, 59.6, Paused: true, SlowMotion: false), MainGameWindow.HostKeyTable, 60)
+        var lines = HelpScreen.Lines(scene, "15/140", new HostStatus(42, 59.6, Paused: true, SlowMotion: false), GameApplication.WindowExtras.HostControls.KeyTable, 60)
             .Select(l => l.Text).ToList();
         string all = string.Join("\n", lines);
         Assert.Multiple(() =>

@@ -2,7 +2,7 @@ using System.Globalization;
 using GameFramework.Imaging;
 using Tests.Support;
 
-namespace Tests.Framework;
+namespace Tests.Window;
 
 /// <summary>The real window (GLX under X) must show the same frame as the offscreen host.</summary>
 public class WindowTests

@@ -1,0 +1,37 @@
+using System.Drawing;
+using GameApplication.Overlay;
+
+namespace GameApplication.WindowExtras;
+
+/// <summary>What the window draws in GL over the scene's frame: the scene browser, the help screen (F1), or the status line while paused, slowed or comparing.</summary>
+internal sealed class WindowOverlay : IDisposable
+{
+    readonly OverlayText text = new();
+    double fps;
+
+    public bool ShowingHelp { get; set; }
+
+    public double Fps => fps;
+
+    /// <summary>Keeps a running average of the frame rate from each RenderFrame's time.</summary>
+    public void CountFrame(double seconds)
+    {
+        if (seconds > 0) fps = fps == 0 ? 1 / seconds : fps * 0.9 + 0.1 / seconds;
+    }
+
+    public void Draw(SceneNavigator navigator, HostStatus status, int w, int h)
+    {
+        if (navigator.Browsing)
+            text.Draw(navigator.Browser.Lines(text.Rows(h), text.Columns(w), Cli.GalleryCommand.ChapterTitles), w, h);
+        else if (ShowingHelp)
+            text.Draw(HelpScreen.Lines(navigator.Scene, navigator.Position, status, HostControls.KeyTable, text.Columns(w)), w, h);
+        else if (status.Paused || status.SlowMotion || status.Mode != null)
+            text.Draw([new OverlayLine(HelpScreen.StatusLine(status), Color.FromArgb(160, 255, 160))], w, h, atBottom: true);
+    }
+
+    /// <summary>The exercise comparison's side-by-side and diff images.</summary>
+    public void DrawImages(IReadOnlyList<(GameFramework.Imaging.RgbaImage Image, int X, int Y, float Scale)> images, int w, int h) =>
+        text.DrawImages(images, w, h);
+
+    public void Dispose() => text.Dispose();
+}
