@@ -12,7 +12,9 @@ public enum RobotJoints { None, Centre, Pivot }
 /// leg's Push, so they move with the leg (and live in its scaled space). The limbs swing ±20° at
 /// 50°/s, left arm with right leg, right arm with left leg. With <see cref="RobotJoints.Pivot"/> each
 /// limb turns about its top (shoulder, hip): translate its top to the origin, rotate, translate back.
-/// Perspective 60°, near 0.01, far 1000; camera at (10, 5, 15) looking at the origin.
+/// Perspective 60°, near 0.01, far 1000; camera at (10, 5, 15) looking at the origin. The variants of 1.5.10–1.5.12
+/// (ortho, the reader's own matrices and LookAt) are this listing with its projection or view swapped, so they
+/// derive from it and override <see cref="SetProjection"/> or <see cref="SetView"/> only.
 /// As in the book's listing, the class carries its own copies of the chapter's helpers (LookAt, Perspective,
 /// DrawCube): Mr.Roboto is the first scene the book writes out whole.
 /// </summary>
@@ -41,20 +43,30 @@ public class MrRoboto(RobotJoints joints = RobotJoints.Pivot) : Game
     public override void Update(float dTime)
     {
         if (joints == RobotJoints.None) return;
-        Swing(ref leftArmRot, ref leftArmDir, dTime);
-        Swing(ref rightArmRot, ref rightArmDir, dTime);
-        Swing(ref leftLegRot, ref leftLegDir, dTime);
-        Swing(ref rightLegRot, ref rightLegDir, dTime);
-    }
-
-    // 50 degrees a second; past ±20 the limb is clamped to ±20 and turns round.
-    static void Swing(ref float rot, ref float dir, float dTime)
-    {
-        rot += 50.0f * dTime * dir;
-        if (rot > 20.0f || rot < -20.0f)
+        // Each limb turns 50 degrees a second; past ±20 it is clamped to ±20 and turns round.
+        leftArmRot += 50.0f * dTime * leftArmDir;
+        if (leftArmRot > 20.0f || leftArmRot < -20.0f)
         {
-            rot = rot < 0.0f ? -20.0f : 20.0f;
-            dir *= -1.0f;
+            leftArmRot = leftArmRot < 0.0f ? -20.0f : 20.0f;
+            leftArmDir *= -1.0f;
+        }
+        rightArmRot += 50.0f * dTime * rightArmDir;
+        if (rightArmRot > 20.0f || rightArmRot < -20.0f)
+        {
+            rightArmRot = rightArmRot < 0.0f ? -20.0f : 20.0f;
+            rightArmDir *= -1.0f;
+        }
+        leftLegRot += 50.0f * dTime * leftLegDir;
+        if (leftLegRot > 20.0f || leftLegRot < -20.0f)
+        {
+            leftLegRot = leftLegRot < 0.0f ? -20.0f : 20.0f;
+            leftLegDir *= -1.0f;
+        }
+        rightLegRot += 50.0f * dTime * rightLegDir;
+        if (rightLegRot > 20.0f || rightLegRot < -20.0f)
+        {
+            rightLegRot = rightLegRot < 0.0f ? -20.0f : 20.0f;
+            rightLegDir *= -1.0f;
         }
     }
 
@@ -81,63 +93,85 @@ public class MrRoboto(RobotJoints joints = RobotJoints.Pivot) : Game
         LookAt(10.0f, 5.0f, 15.0f, 0.0f, 0.0f, 0.0f, 0.0f, 1.0f, 0.0f);
     }
 
+    /// <summary>The robot's eight cubes, written out part by part as the book writes them.</summary>
     void DrawRobot(float x, float y, float z)
     {
         GL.PushMatrix();
         GL.Translate(x, y, z);
 
-        GL.Color3(1.0f, 0.0f, 0.0f); // head
+        // Head
+        GL.Color3(1.0f, 0.0f, 0.0f);
         GL.PushMatrix();
         GL.Translate(1.0f, 4.0f, 0.0f);
         GL.Scale(0.5f, 0.5f, 0.5f);
         DrawCube();
         GL.PopMatrix();
 
-        GL.Color3(0.0f, 1.0f, 0.0f); // body
+        // Body
+        GL.Color3(0.0f, 1.0f, 0.0f);
         GL.PushMatrix();
         GL.Translate(1.0f, 2.5f, 0.0f);
         GL.Scale(0.75f, 1.0f, 0.5f);
         DrawCube();
         GL.PopMatrix();
 
-        GL.Color3(0.0f, 0.0f, 1.0f); // left arm
-        DrawLimb(0.0f, 2.25f, leftArmRot, foot: false);
-        GL.Color3(1.0f, 0.0f, 1.0f); // right arm
-        DrawLimb(2.0f, 2.25f, rightArmRot, foot: false);
-        GL.Color3(1.0f, 1.0f, 0.0f); // left leg and foot
-        DrawLimb(0.5f, 0.5f, leftLegRot, foot: true);
-        GL.Color3(0.0f, 1.0f, 1.0f); // right leg and foot, "baby blue"
-        DrawLimb(1.5f, 0.5f, rightLegRot, foot: true);
-
-        GL.PopMatrix();
-    }
-
-    void DrawLimb(float x, float y, float rotation, bool foot)
-    {
+        // Left arm
+        GL.Color3(0.0f, 0.0f, 1.0f);
         GL.PushMatrix();
-        GL.Translate(x, y, 0.0f);
-        if (joints == RobotJoints.Centre)
-        {
-            GL.Rotate(rotation, 1.0f, 0.0f, 0.0f);
-        }
-        else if (joints == RobotJoints.Pivot)
-        {
-            GL.Translate(0.0f, 1.0f, 0.0f);  // UnPivot: put the top back
-            GL.Rotate(rotation, 1.0f, 0.0f, 0.0f);
-            GL.Translate(0.0f, -1.0f, 0.0f); // Pivot: the limb's top (y = +1 of the cube) to the origin
-        }
+        GL.Translate(0.0f, 2.25f, 0.0f);
+        if (joints == RobotJoints.Pivot) GL.Translate(0.0f, 1.0f, 0.0f);  // UnPivot: put the top back
+        if (joints != RobotJoints.None) GL.Rotate(leftArmRot, 1.0f, 0.0f, 0.0f);
+        if (joints == RobotJoints.Pivot) GL.Translate(0.0f, -1.0f, 0.0f); // Pivot: the limb's top (y = +1 of the cube) to the origin
+        GL.Scale(0.25f, 1.0f, 0.25f);
+        DrawCube();
+        GL.PopMatrix();
+
+        // Right arm
+        GL.Color3(1.0f, 0.0f, 1.0f);
+        GL.PushMatrix();
+        GL.Translate(2.0f, 2.25f, 0.0f);
+        if (joints == RobotJoints.Pivot) GL.Translate(0.0f, 1.0f, 0.0f);  // UnPivot: put the top back
+        if (joints != RobotJoints.None) GL.Rotate(rightArmRot, 1.0f, 0.0f, 0.0f);
+        if (joints == RobotJoints.Pivot) GL.Translate(0.0f, -1.0f, 0.0f); // Pivot: the limb's top (y = +1 of the cube) to the origin
+        GL.Scale(0.25f, 1.0f, 0.25f);
+        DrawCube();
+        GL.PopMatrix();
+
+        // Left leg
+        GL.Color3(1.0f, 1.0f, 0.0f);
+        GL.PushMatrix();
+        GL.Translate(0.5f, 0.5f, 0.0f);
+        if (joints == RobotJoints.Pivot) GL.Translate(0.0f, 1.0f, 0.0f);  // UnPivot: put the top back
+        if (joints != RobotJoints.None) GL.Rotate(leftLegRot, 1.0f, 0.0f, 0.0f);
+        if (joints == RobotJoints.Pivot) GL.Translate(0.0f, -1.0f, 0.0f); // Pivot: the limb's top (y = +1 of the cube) to the origin
         GL.Scale(0.25f, 1.0f, 0.25f);
         DrawCube();
 
-        if (foot)
-        {
-            // Still inside the leg's Push: the foot is relative to the (scaled) leg.
-            GL.PushMatrix();
-            GL.Translate(0.0f, -1.0f, 1.0f);
-            GL.Scale(1.0f, 0.25f, 2.0f);
-            DrawCube();
-            GL.PopMatrix();
-        }
+        // Left foot: still inside the leg's Push, so it is relative to the (scaled) leg and swings with it.
+        GL.PushMatrix();
+        GL.Translate(0.0f, -1.0f, 1.0f);
+        GL.Scale(1.0f, 0.25f, 2.0f);
+        DrawCube();
+        GL.PopMatrix();
+        GL.PopMatrix();
+
+        // Right leg, "baby blue"
+        GL.Color3(0.0f, 1.0f, 1.0f);
+        GL.PushMatrix();
+        GL.Translate(1.5f, 0.5f, 0.0f);
+        if (joints == RobotJoints.Pivot) GL.Translate(0.0f, 1.0f, 0.0f);  // UnPivot: put the top back
+        if (joints != RobotJoints.None) GL.Rotate(rightLegRot, 1.0f, 0.0f, 0.0f);
+        if (joints == RobotJoints.Pivot) GL.Translate(0.0f, -1.0f, 0.0f); // Pivot: the limb's top (y = +1 of the cube) to the origin
+        GL.Scale(0.25f, 1.0f, 0.25f);
+        DrawCube();
+
+        // Right foot: still inside the leg's Push, so it is relative to the (scaled) leg and swings with it.
+        GL.PushMatrix();
+        GL.Translate(0.0f, -1.0f, 1.0f);
+        GL.Scale(1.0f, 0.25f, 2.0f);
+        DrawCube();
+        GL.PopMatrix();
+        GL.PopMatrix();
         GL.PopMatrix();
     }
 

@@ -9,10 +9,15 @@ namespace GameApplication.Chapters.C06_ColorsAndLights;
 /// the three attenuation factors changed from the keyboard while held (the first key of each pair lowers,
 /// the second raises): Q/W, A/S, Z/X by 0.001 for constant, linear, quadratic; E/R, D/F, C/V by 0.01;
 /// T/Y, G/H, B/N by 0.1; P sets all three to 0. The book shows the values in the window title; here three
-/// unlit bars in the top-left corner show them (constant, linear, quadratic; full width = 1).
+/// unlit bars in the top-left corner show them (constant, linear, quadratic; full width = 1). The point light is
+/// the point light sample's last step, written out here in full.
 /// </summary>
-public sealed class AttenuationTuner : PointLightScene
+public sealed class AttenuationTuner : LightingScene
 {
+    static readonly float[] yellow = [1f, 1f, 0f, 1f];
+    static readonly float[] white = [1f, 1f, 1f, 1f];
+    static readonly float[] black = [0f, 0f, 0f, 1f];
+    readonly float[] position = [0.5f, 1f, 0.5f, 1f];
     float constantFactor = 1.0f, linearFactor = 0.0f, quadraticFactor = 0.0f;
 
     static readonly (Key Down, Key Up, float Step, int Factor)[] bindings =
@@ -23,6 +28,16 @@ public sealed class AttenuationTuner : PointLightScene
     ];
 
     public const string KeyHelp = "Q/W A/S Z/X: constant/linear/quadratic -/+0.001; E/R D/F C/V: ±0.01; T/Y G/H B/N: ±0.1; P: all to 0";
+
+    public override void Initialize()
+    {
+        base.Initialize();
+        GL.Enable(EnableCap.Lighting);
+        GL.Enable(EnableCap.Light0);
+        GL.Light(LightName.Light0, LightParameter.Ambient, black);
+        GL.Light(LightName.Light0, LightParameter.Diffuse, yellow);
+        GL.Light(LightName.Light0, LightParameter.Specular, white);
+    }
 
     public override void Update(float dTime)
     {

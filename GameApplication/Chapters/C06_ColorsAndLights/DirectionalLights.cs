@@ -4,9 +4,9 @@ using OpenTK.Graphics.OpenGL;
 
 namespace GameApplication.Chapters.C06_ColorsAndLights;
 
-// 1.6.5.1 Directional Light: "make a new scene for each sub-section". Each is a copy of the orbiting test
-// scene (LightingScene: floor, camera, objects) that turns lighting on and configures its lights, written out
-// in full as the book's listing is. The lights are configured in Initialize, where the modelview is the
+// 1.6.5.1 Directional Light: "make a new scene for each sub-section". The book copies the orbiting test scene
+// of 1.6.5 for each; here each derives from it (LightingScene, the one shared base of the section: floor, camera,
+// objects, said in its header) and writes out in full what the sub-section adds: lighting on and its lights. The lights are configured in Initialize, where the modelview is the
 // identity, so their directions are in eye space: they turn with the camera and the floor keeps one colour
 // all orbit. The book's `white` array is {0,0,0,1} (black); with the default black material specular it makes
 // no difference, and the companion writes the white it names.
@@ -114,9 +114,9 @@ public sealed class DirectionalThreeLights : LightingScene
 /// vertically (15°/s) and the green one horizontally (30°/s). Their positions are set after the view
 /// matrix, so they are world-space directions; two unlit lines at (4, 4, 0) show where each light shines.
 /// </summary>
-public class DirectionalDynamic : LightingScene
+public sealed class DirectionalDynamic : LightingScene
 {
-    protected float redAngleX = 0.0f, redAngleY = 0.0f, greenAngleX = 0.0f, greenAngleY = 0.0f;
+    float redAngleX = 0.0f, redAngleY = 0.0f, greenAngleX = 0.0f, greenAngleY = 0.0f;
 
     public override void Initialize()
     {
@@ -163,7 +163,7 @@ public class DirectionalDynamic : LightingScene
     }
 
     /// <summary>Where the red and green lights are: on a unit sphere, by the orbit camera's formula.</summary>
-    protected (Vector3 Red, Vector3 Green) LightPositions()
+    (Vector3 Red, Vector3 Green) LightPositions()
     {
         float rx = redAngleX * MathF.PI / 180.0f, ry = redAngleY * MathF.PI / 180.0f;
         float gx = greenAngleX * MathF.PI / 180.0f, gy = greenAngleY * MathF.PI / 180.0f;
@@ -173,7 +173,7 @@ public class DirectionalDynamic : LightingScene
     }
 
     /// <summary>Light1 and Light2 set after the view: directions in world space.</summary>
-    protected void SetMovingLights()
+    void SetMovingLights()
     {
         var (redPosition, greenPosition) = LightPositions();
         GL.Light(LightName.Light1, LightParameter.Position, new float[] { redPosition.X, redPosition.Y, redPosition.Z, 0.0f });
@@ -181,7 +181,7 @@ public class DirectionalDynamic : LightingScene
     }
 
     /// <summary>The debug lines: from (4, 4, 0) along the direction each light travels.</summary>
-    protected void RenderLightDirections()
+    void RenderLightDirections()
     {
         var (redPosition, greenPosition) = LightPositions();
         GL.Disable(EnableCap.Lighting);
@@ -206,10 +206,44 @@ public class DirectionalDynamic : LightingScene
 /// 1.6.5.1 Independently lit objects: the dynamic-lights scene with lights switched per object. The torus is
 /// lit only by Light1 (red), the sphere only by Light2 (green), the cube by Light0 (blue) and Light1 recycled
 /// as a static purple light; the floor by blue and purple. With <c>fixRed</c> false this is the book's broken
-/// intermediate step, where Light1 stays purple and the torus shows purple and blue.
+/// intermediate step, where Light1 stays purple and the torus shows purple and blue. The dynamic scene's lights,
+/// orbits and debug lines are written out here in full.
 /// </summary>
-public sealed class DirectionalIndependent(bool fixRed = true) : DirectionalDynamic
+public sealed class DirectionalIndependent(bool fixRed = true) : LightingScene
 {
+    float redAngleX = 0.0f, redAngleY = 0.0f, greenAngleX = 0.0f, greenAngleY = 0.0f;
+
+    public override void Initialize()
+    {
+        base.Initialize();
+        GL.Enable(EnableCap.Lighting);
+        GL.Enable(EnableCap.Light0);
+        GL.Enable(EnableCap.Light1);
+        GL.Enable(EnableCap.Light2);
+
+        float[] white = [1f, 1f, 1f, 1f];
+        float[] blue = [0f, 0f, 1f, 1f];
+        float[] red = [1f, 0f, 0f, 1f];
+        float[] green = [0f, 1f, 0f, 1f];
+        GL.Light(LightName.Light0, LightParameter.Position, new float[] { 0.0f, 0.5f, 0.5f, 0.0f });
+        GL.Light(LightName.Light0, LightParameter.Ambient, blue);
+        GL.Light(LightName.Light0, LightParameter.Diffuse, blue);
+        GL.Light(LightName.Light0, LightParameter.Specular, white);
+        GL.Light(LightName.Light1, LightParameter.Ambient, red);
+        GL.Light(LightName.Light1, LightParameter.Diffuse, red);
+        GL.Light(LightName.Light1, LightParameter.Specular, white);
+        GL.Light(LightName.Light2, LightParameter.Ambient, green);
+        GL.Light(LightName.Light2, LightParameter.Diffuse, green);
+        GL.Light(LightName.Light2, LightParameter.Specular, white);
+    }
+
+    public override void Update(float dTime)
+    {
+        //cameraAngleX += 30f * dTime;
+        redAngleY += 15.0f * dTime;
+        greenAngleX += 30.0f * dTime;
+    }
+
     public override void Render()
     {
         float[] red = [1f, 0f, 0f, 1f];
@@ -275,5 +309,44 @@ public sealed class DirectionalIndependent(bool fixRed = true) : DirectionalDyna
         GL.Enable(EnableCap.Light1);
         GL.Disable(EnableCap.Light2);
         LightCube();
+    }
+
+    /// <summary>Where the red and green lights are: on a unit sphere, by the orbit camera's formula.</summary>
+    (Vector3 Red, Vector3 Green) LightPositions()
+    {
+        float rx = redAngleX * MathF.PI / 180.0f, ry = redAngleY * MathF.PI / 180.0f;
+        float gx = greenAngleX * MathF.PI / 180.0f, gy = greenAngleY * MathF.PI / 180.0f;
+        Vector3 redPosition = new(1 * -MathF.Sin(rx) * MathF.Cos(ry), 1 * -MathF.Sin(ry), -1 * MathF.Cos(rx) * MathF.Cos(ry));
+        Vector3 greenPosition = new(1 * -MathF.Sin(gx) * MathF.Cos(gy), 1 * -MathF.Sin(gy), -1 * MathF.Cos(gx) * MathF.Cos(gy));
+        return (redPosition, greenPosition);
+    }
+
+    /// <summary>Light1 and Light2 set after the view: directions in world space.</summary>
+    void SetMovingLights()
+    {
+        var (redPosition, greenPosition) = LightPositions();
+        GL.Light(LightName.Light1, LightParameter.Position, new float[] { redPosition.X, redPosition.Y, redPosition.Z, 0.0f });
+        GL.Light(LightName.Light2, LightParameter.Position, new float[] { greenPosition.X, greenPosition.Y, greenPosition.Z, 0.0f });
+    }
+
+    /// <summary>The debug lines: from (4, 4, 0) along the direction each light travels.</summary>
+    void RenderLightDirections()
+    {
+        var (redPosition, greenPosition) = LightPositions();
+        GL.Disable(EnableCap.Lighting);
+        GL.PushMatrix();
+        GL.Translate(4f, 4f, 0f);
+        GL.Begin(PrimitiveType.Lines);
+        Vector3 r = Vector3.Normalize(redPosition);
+        Vector3 g = Vector3.Normalize(greenPosition);
+        GL.Color3(1f, 0f, 0f);
+        GL.Vertex3(0f, 0f, 0f);
+        GL.Vertex3(-r.X, -r.Y, -r.Z);
+        GL.Color3(0f, 1f, 0f);
+        GL.Vertex3(0f, 0f, 0f);
+        GL.Vertex3(-g.X, -g.Y, -g.Z);
+        GL.End();
+        GL.PopMatrix();
+        GL.Enable(EnableCap.Lighting);
     }
 }

@@ -8,8 +8,9 @@ namespace GameApplication.Chapters.C06_ColorsAndLights;
 /// <summary>
 /// 1.6.5 Programming Exercises, the test scene: a solid grid, a green torus, a red sphere and a blue cube,
 /// unlit, seen by a camera that orbits the origin at 30°/s, 10 units away and 25° up. Every directional,
-/// point and spot demo of the section starts as a copy of this scene; here they derive from it and keep its
-/// camera and objects.
+/// point and spot demo of the section starts as a copy of this scene (the book: "make a new scene for each
+/// sub-section"); here they derive from it, its one shared base, and keep its camera (<see cref="LoadCamera"/>)
+/// and objects, writing out their own lights.
 /// </summary>
 public class LightingScene : Game
 {

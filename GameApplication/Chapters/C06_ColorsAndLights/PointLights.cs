@@ -22,12 +22,12 @@ public enum PointLightStep
 /// 1.6.5.2 Point Light: a yellow positional light at (0, 1, 0), later (0.5, 1, 0.5), in the orbiting test
 /// scene. Optional attenuation factors give the section's three attenuation variations.
 /// </summary>
-public class PointLightScene(PointLightStep step = PointLightStep.CubeLit, float[]? attenuation = null) : LightingScene
+public sealed class PointLightScene(PointLightStep step = PointLightStep.CubeLit, float[]? attenuation = null) : LightingScene
 {
-    protected static readonly float[] yellow = [1f, 1f, 0f, 1f];
-    protected static readonly float[] white = [1f, 1f, 1f, 1f];
-    protected static readonly float[] black = [0f, 0f, 0f, 1f];
-    protected float[] position = [0f, 1f, 0f, 1f];
+    static readonly float[] yellow = [1f, 1f, 0f, 1f];
+    static readonly float[] white = [1f, 1f, 1f, 1f];
+    static readonly float[] black = [0f, 0f, 0f, 1f];
+    float[] position = [0f, 1f, 0f, 1f];
 
     public override void Initialize()
     {
@@ -66,16 +66,31 @@ public class PointLightScene(PointLightStep step = PointLightStep.CubeLit, float
 /// 1.6.5.2 Local lights: Light1, a blue light, is positioned inside the sphere's matrices, so it moves with
 /// the sphere, and is enabled only while the sphere is drawn. With <c>orbit</c> it circles the sphere at
 /// 90°/s (<c>LocalLightSample</c>), shown by a small unlit blue marker, and the sphere is subdivided 5 times
-/// so the moving light reads smoothly. Light0 keeps the point light with the huge attenuation (0.01, 0.1, 0).
+/// so the moving light reads smoothly. Light0 keeps the point light with the huge attenuation (0.01, 0.1, 0):
+/// the point light sample's last step, written out here in full.
 /// </summary>
-public sealed class LocalLightSample(bool orbit = true) : PointLightScene(PointLightStep.CubeLit, [0.01f, 0.1f, 0.0f])
+public sealed class LocalLightSample(bool orbit = true) : LightingScene
 {
+    static readonly float[] yellow = [1f, 1f, 0f, 1f];
+    static readonly float[] white = [1f, 1f, 1f, 1f];
+    static readonly float[] black = [0f, 0f, 0f, 1f];
     static readonly float[] blue = [0f, 0f, 1f, 1f];
+    readonly float[] position = [0.5f, 1f, 0.5f, 1f];
     float lightAngle = 0.0f;
 
     public override void Initialize()
     {
         base.Initialize();
+        // Light0: the point light of 1.6.5.2 with the huge attenuation.
+        GL.Enable(EnableCap.Lighting);
+        GL.Enable(EnableCap.Light0);
+        GL.Light(LightName.Light0, LightParameter.Ambient, black);
+        GL.Light(LightName.Light0, LightParameter.Diffuse, yellow);
+        GL.Light(LightName.Light0, LightParameter.Specular, white);
+        GL.Light(LightName.Light0, LightParameter.ConstantAttenuation, 0.01f);
+        GL.Light(LightName.Light0, LightParameter.LinearAttenuation, 0.1f);
+        GL.Light(LightName.Light0, LightParameter.QuadraticAttenuation, 0.0f);
+        // Light1: the blue local light.
         GL.Light(LightName.Light1, LightParameter.Diffuse, blue);
         GL.Light(LightName.Light1, LightParameter.Ambient, black);
         GL.Light(LightName.Light1, LightParameter.Specular, white);

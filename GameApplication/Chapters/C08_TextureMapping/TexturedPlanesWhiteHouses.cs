@@ -1,59 +1,108 @@
-using System.Drawing;
+using GameFramework;
 using Math_Implementation;
 using OpenTK.Graphics.OpenGL;
+using Grid = GameApplication.Chapters.C05_Transformations.Grid;
 
 namespace GameApplication.Chapters.C08_TextureMapping;
 
 /// <summary>
-/// 1.8.9 step S4: appended after the taxi, two house planes — unit squares scaled to the houses' aspect
+/// 1.8.9 step S4: S3 with, appended after the taxi, two house planes — unit squares scaled to the houses' aspect
 /// ratios and 3 units tall, turned -130° about Y — drawn white with texturing off. House 1 (further) first.
+/// The book: "don't make a helper function, write out all the code". Each step of the section is a scene of its own written out in full, from Game, so its file reads like the book's listing for that step.
 /// </summary>
-public class TexturedPlanesWhiteHouses : TexturedPlanesTaxi
+public sealed class TexturedPlanesWhiteHouses : Game
 {
-    /// <summary>The centres of the house planes (their translations).</summary>
+    /// <summary>The centres of the house planes (their translations), as every later step writes them out.</summary>
     public static readonly Vector3 House1Position = new(-1f, 0.5f, -1f);
     public static readonly Vector3 House2Position = new(-2f, 0.5f, -3f);
 
-    protected override void RenderWorld()
+    Grid grid = null!;
+    int taxiTexture = -1;
+
+    public override void Initialize()
     {
-        base.RenderWorld();
-        RenderHouses();
+        grid = new Grid(true);
+        GL.Enable(EnableCap.DepthTest);
+        GL.Enable(EnableCap.CullFace);
+        GL.Enable(EnableCap.Texture2D);
+        taxiTexture = TextureLoading.LoadGLTexture("Assets/crazy_taxi.png", out _, out _, false);
     }
 
-    protected virtual void RenderHouses()
+    public override void Resize(int width, int height)
     {
+        base.Resize(width, height);
+        GL.MatrixMode(MatrixMode.Projection);
+        float aspect = (float)width / (float)height;
+        Matrix4 perspective = Matrix4.Perspective(60.0f, aspect, 0.01f, 1000.0f);
+        GL.LoadMatrix(Matrix4.Transpose(perspective).Matrix);
+        GL.MatrixMode(MatrixMode.Modelview);
+    }
+
+    public override void Render()
+    {
+        Matrix4 lookAt = Matrix4.LookAt(new Vector3(-7.0f, 5.0f, -7.0f), new Vector3(0.0f, 0.0f, 0.0f), new Vector3(0.0f, 1.0f, 0.0f));
+        GL.LoadMatrix(Matrix4.Transpose(lookAt).Matrix);
+
+        // The grid writes no depth: the houses (S4) reach 1 unit below the floor and are drawn over it.
+        GL.Disable(EnableCap.Texture2D);
+        GL.Disable(EnableCap.DepthTest);
+        grid.Render();
+        GL.Enable(EnableCap.DepthTest);
+        GL.Enable(EnableCap.Texture2D);
+
+        GL.BindTexture(TextureTarget.Texture2D, taxiTexture);
+        // v = 0 is the picture's top row (1.8.8), and from this camera z = -2 is screen-left: upright, unmirrored.
+        GL.Color3(1f, 1f, 1f);
+        GL.Begin(PrimitiveType.Triangles);
+        GL.TexCoord2(1f, 0f); GL.Vertex3(1f, 4f, 2f);   // Top Right
+        GL.TexCoord2(0f, 0f); GL.Vertex3(1f, 4f, -2f);  // Top Left
+        GL.TexCoord2(0f, 1f); GL.Vertex3(1f, 0f, -2f);  // Bottom Left
+        GL.TexCoord2(1f, 0f); GL.Vertex3(1f, 4f, 2f);   // Top Right
+        GL.TexCoord2(0f, 1f); GL.Vertex3(1f, 0f, -2f);  // Bottom Left
+        GL.TexCoord2(1f, 1f); GL.Vertex3(1f, 0f, 2f);   // Bottom Right
+        GL.End();
+        GL.BindTexture(TextureTarget.Texture2D, 0);
+
         GL.Disable(EnableCap.Texture2D); // TODO: remove when texturing
-        HousePlane(House1Position, 0.57f); // 186 / 326 ≈ 0.57 keeps the art's aspect
-        HousePlane(House2Position, 0.53f); // 180 / 336 ≈ 0.53
+        // House 1
+        GL.Color3(1f, 1f, 1f);
+        GL.PushMatrix();
+        GL.Translate(-1f, 0.5f, -1f);
+        GL.Rotate(-130f, 0f, 1f, 0f);
+        GL.Scale(0.57f, 1f, 1f); // 186 / 326 keeps the art's aspect
+        GL.Scale(3f, 3f, 3f);
+        GL.Begin(PrimitiveType.Triangles);
+        GL.Vertex3(0.5f, 0.5f, 0f); // Top Right
+        GL.Vertex3(-0.5f, 0.5f, 0f); // Top Left
+        GL.Vertex3(-0.5f, -0.5f, 0f); // Bottom Left
+        GL.Vertex3(0.5f, 0.5f, 0f); // Top Right
+        GL.Vertex3(-0.5f, -0.5f, 0f); // Bottom Left
+        GL.Vertex3(0.5f, -0.5f, 0f); // Bottom Right
+        GL.End();
+        GL.PopMatrix();
+        // House 2
+        GL.Color3(1f, 1f, 1f);
+        GL.PushMatrix();
+        GL.Translate(-2f, 0.5f, -3f);
+        GL.Rotate(-130f, 0f, 1f, 0f);
+        GL.Scale(0.53f, 1f, 1f); // 180 / 336 keeps the art's aspect
+        GL.Scale(3f, 3f, 3f);
+        GL.Begin(PrimitiveType.Triangles);
+        GL.Vertex3(0.5f, 0.5f, 0f); // Top Right
+        GL.Vertex3(-0.5f, 0.5f, 0f); // Top Left
+        GL.Vertex3(-0.5f, -0.5f, 0f); // Bottom Left
+        GL.Vertex3(0.5f, 0.5f, 0f); // Top Right
+        GL.Vertex3(-0.5f, -0.5f, 0f); // Bottom Left
+        GL.Vertex3(0.5f, -0.5f, 0f); // Bottom Right
+        GL.End();
+        GL.PopMatrix();
         GL.Enable(EnableCap.Texture2D); // TODO: remove when texturing
     }
 
-    /// <summary>One house plane; with <paramref name="source"/> (S5) each corner gets the normalised UV of that
-    /// rectangle of the 512x512 atlas, v = 0 at the picture's top.</summary>
-    protected static void HousePlane(Vector3 position, float aspect, Rectangle? source = null)
+    public override void Shutdown()
     {
-        var r = source ?? Rectangle.Empty;
-        float uL = r.Left / 512f, uR = r.Right / 512f, vT = r.Top / 512f, vB = r.Bottom / 512f;
-        bool uvs = source != null;
-        GL.Color3(1f, 1f, 1f);
-        GL.PushMatrix();
-        GL.Translate(position.X, position.Y, position.Z);
-        GL.Rotate(-130f, 0f, 1f, 0f);
-        GL.Scale(aspect, 1f, 1f);
-        GL.Scale(3f, 3f, 3f);
-        void Corner(float x, float y, float u, float v)
-        {
-            if (uvs) GL.TexCoord2(u, v);
-            GL.Vertex3(x, y, 0f);
-        }
-        GL.Begin(PrimitiveType.Triangles);
-        Corner(0.5f, 0.5f, uR, vT);   // Top Right
-        Corner(-0.5f, 0.5f, uL, vT);  // Top Left
-        Corner(-0.5f, -0.5f, uL, vB); // Bottom Left
-        Corner(0.5f, 0.5f, uR, vT);   // Top Right
-        Corner(-0.5f, -0.5f, uL, vB); // Bottom Left
-        Corner(0.5f, -0.5f, uR, vB);  // Bottom Right
-        GL.End();
-        GL.PopMatrix();
+        GL.BindTexture(TextureTarget.Texture2D, 0);
+        GL.DeleteTexture(taxiTexture);
+        taxiTexture = -1;
     }
 }
