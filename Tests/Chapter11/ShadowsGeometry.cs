@@ -1,4 +1,3 @@
-using GameApplication.Chapters.C10_Optimization;
 using GameApplication.Chapters.C11_AdvancedTopics;
 using GameFramework;
 using GameFramework.Imaging;
@@ -10,7 +9,7 @@ namespace Tests.Chapter11;
 /// ray meets (the head's triangles and the pillar's box), independent of GL.</summary>
 static class ShadowsGeometry
 {
-    public static readonly EdgeMesh Head = new(ObjLoader.Load(Path.Combine(AppContext.BaseDirectory, OBJLoadingExample.ModelPath)).Positions, ShadowStage.HeadModel);
+    public static readonly EdgeMesh Head = new(ObjLoader.Load(Path.Combine(AppContext.BaseDirectory, AssetPaths.TestObject)).Positions, ShadowStage.HeadModel);
 
     /// <summary>The pixel (column, row from the top) of a world point seen with the stage's camera.</summary>
     public static (int X, int Y) ToPixel(Vector3 world, Vector3 eye, Vector3 target, int width = 400, int height = 300)

@@ -1,4 +1,3 @@
-using GameApplication.Chapters.C10_Optimization;
 using GameApplication.Chapters.C11_AdvancedTopics;
 using GameFramework;
 using GameFramework.Hosting;
@@ -53,9 +52,9 @@ public class ShadowsOutlineTests
     public void SilhouetteEdgesFromTheEdgeListAreBlackWhereSeen(int frame)
     {
         float seconds = frame * SceneDriver.FixedTimestep;
-        var mesh = new EdgeMesh(ObjLoader.Load(Path.Combine(AppContext.BaseDirectory, OBJLoadingExample.ModelPath)).Positions);
+        var mesh = new EdgeMesh(ObjLoader.Load(Path.Combine(AppContext.BaseDirectory, AssetPaths.TestObject)).Positions);
         var model = Outlines.Model(seconds);
-        var world = new EdgeMesh(ObjLoader.Load(Path.Combine(AppContext.BaseDirectory, OBJLoadingExample.ModelPath)).Positions, model);
+        var world = new EdgeMesh(ObjLoader.Load(Path.Combine(AppContext.BaseDirectory, AssetPaths.TestObject)).Positions, model);
         var projection = Matrix4.Perspective(60, TestRender.Width / (float)TestRender.Height, 0.1f, 100);
         var image = TestRender.Frame("outline-silhouette", frame);
         // The outer contour only: edges within 3 pixels of the sky in the head drawn without lines (the eyes'

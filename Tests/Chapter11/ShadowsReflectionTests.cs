@@ -1,4 +1,3 @@
-using GameApplication.Chapters.C10_Optimization;
 using GameApplication.Chapters.C11_AdvancedTopics;
 using GameFramework;
 using GameFramework.Hosting;
@@ -11,7 +10,7 @@ namespace Tests.Chapter11;
 /// mirror where the mirror is, and nowhere outside it.</summary>
 public class ShadowsReflectionTests
 {
-    static readonly ObjMesh HeadMesh = ObjLoader.Load(Path.Combine(AppContext.BaseDirectory, OBJLoadingExample.ModelPath));
+    static readonly ObjMesh HeadMesh = ObjLoader.Load(Path.Combine(AppContext.BaseDirectory, AssetPaths.TestObject));
 
     sealed record Probe((int X, int Y) Pixel, bool InMirror);
 

@@ -23,7 +23,7 @@ public class CameraExample : Game
         GL.Enable(EnableCap.Lighting);
         GL.Enable(EnableCap.Light0);
 
-        model = new OBJModel(Path.Combine(AppContext.BaseDirectory, OBJLoadingExample.ModelPath));
+        model = new OBJModel(Path.Combine(AppContext.BaseDirectory, AssetPaths.TestObject));
 
         GL.Light(LightName.Light0, LightParameter.Position, new float[] { 0.0f, 0.5f, 0.5f, 0.0f });
         GL.Light(LightName.Light0, LightParameter.Ambient, new float[] { 0.0f, 1.0f, 0.0f, 1.0f });

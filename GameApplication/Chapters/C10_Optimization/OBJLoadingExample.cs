@@ -12,8 +12,6 @@ namespace GameApplication.Chapters.C10_Optimization;
 /// </summary>
 public class OBJLoadingExample : Game
 {
-    public const string ModelPath = "Assets/Meshes/test_object.obj";
-
     OBJModel model = null!;
     // X: orbit angle in degrees, Y: elevation in degrees, Z: distance.
     protected Vector3 cameraAngle = new Vector3(0.0f, -25.0f, 10.0f);
@@ -26,7 +24,7 @@ public class OBJLoadingExample : Game
         GL.Enable(EnableCap.Lighting);
         GL.Enable(EnableCap.Light0);
 
-        model = new OBJModel(Path.Combine(AppContext.BaseDirectory, ModelPath));
+        model = new OBJModel(Path.Combine(AppContext.BaseDirectory, AssetPaths.TestObject));
 
         // Set while the modelview matrix is the identity: a direction in eye space, up and behind the viewer.
         GL.Light(LightName.Light0, LightParameter.Position, new float[] { 0.0f, 0.5f, 0.5f, 0.0f });

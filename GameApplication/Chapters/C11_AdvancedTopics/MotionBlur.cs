@@ -1,4 +1,3 @@
-using GameApplication.Chapters.C10_Optimization;
 using GameFramework;
 using Math_Implementation;
 using OpenTK.Graphics.OpenGL;
@@ -61,8 +60,16 @@ public class MotionBlur(int frames = 6, MotionBlurMode mode = MotionBlurMode.Acc
     {
         GL.Enable(EnableCap.DepthTest);
         GL.Enable(EnableCap.CullFace);
-        ShadowStage.SetUpLighting();
-        head = new OBJModel(Path.Combine(AppContext.BaseDirectory, OBJLoadingExample.ModelPath));
+        // Lighting, as the shadow scenes light their stage: colour material, a dim global ambient and a white
+        // diffuse light 0 (placed in Render, after the view).
+        GL.Enable(EnableCap.Lighting);
+        GL.Enable(EnableCap.Light0);
+        GL.Enable(EnableCap.ColorMaterial);
+        GL.ColorMaterial(MaterialFace.Front, ColorMaterialParameter.AmbientAndDiffuse);
+        GL.LightModel(LightModelParameter.LightModelAmbient, new float[] { 0.3f, 0.3f, 0.3f, 1.0f });
+        GL.Light(LightName.Light0, LightParameter.Ambient, new float[] { 0.0f, 0.0f, 0.0f, 1.0f });
+        GL.Light(LightName.Light0, LightParameter.Diffuse, new float[] { 0.8f, 0.8f, 0.8f, 1.0f });
+        head = new OBJModel(Path.Combine(AppContext.BaseDirectory, AssetPaths.TestObject));
         previousFrame = GL.GenTexture();
     }
 

@@ -1,4 +1,3 @@
-using GameApplication.Chapters.C10_Optimization;
 using GameFramework;
 using Math_Implementation;
 using OpenTK.Graphics.OpenGL;
@@ -52,7 +51,7 @@ public sealed class ShadowStage
 
     public void Initialize()
     {
-        HeadMesh = ObjLoader.Load(Path.Combine(AppContext.BaseDirectory, OBJLoadingExample.ModelPath));
+        HeadMesh = ObjLoader.Load(Path.Combine(AppContext.BaseDirectory, AssetPaths.TestObject));
         head = new OBJModel(HeadMesh);
     }
 
