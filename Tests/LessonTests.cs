@@ -21,13 +21,6 @@ public class LessonTests
     /// <summary>No lesson may ask for less: the golden tolerance (0.1% of the pixels) would call such pictures equal.</summary>
     public const double LeastMinFraction = ImageDiff.DefaultMaxFraction;
 
-    /// <summary>
-    /// Byte-identical pairs known to be wrong and being fixed in their chapters: listed so the test holds for
-    /// everything else, and it fails when one of them is fixed, so the entry is struck off. (None left: the
-    /// 1.8 sorted scenes and the 1.10 halfspace scene now show their lessons.)
-    /// </summary>
-    static readonly HashSet<(string, string)> PendingFixes = [];
-
     static readonly Dictionary<(string Id, int Frame), RgbaImage> Frames = [];
     static readonly Lock FramesLock = new();
 
@@ -108,7 +101,6 @@ public class LessonTests
             if (scene.SameAs is { } twin && family.ContainsKey(twin.OtherId)) family[Root(scene.Id)] = Root(twin.OtherId);
 
         var unexplained = new List<string>();
-        var pendingSeen = new HashSet<(string, string)>();
         foreach (var group in GoldenHashes().GroupBy(g => g.Hash))
         {
             var members = group.ToList();
@@ -117,14 +109,9 @@ public class LessonTests
                 {
                     var (a, b) = (members[i], members[j]);
                     if (a.Id == b.Id || Root(a.Id) == Root(b.Id)) continue;
-                    if (PendingFixes.Contains((a.Id, b.Id)) || PendingFixes.Contains((b.Id, a.Id)))
-                        pendingSeen.Add(PendingFixes.Contains((a.Id, b.Id)) ? (a.Id, b.Id) : (b.Id, a.Id));
-                    else
-                        unexplained.Add($"{a.Id} frame {a.Frame} = {b.Id} frame {b.Frame}");
+                    unexplained.Add($"{a.Id} frame {a.Frame} = {b.Id} frame {b.Frame}");
                 }
         }
-        foreach (var (a, b) in PendingFixes.Except(pendingSeen))
-            unexplained.Add($"{a} and {b} are no longer byte-identical: strike them off {nameof(PendingFixes)}");
         Assert.That(unexplained, Is.Empty,
             "byte-identical goldens of two scenes that no SameAs entry explains (make the lesson show, or say in the catalogue why they are twins):"
             + Environment.NewLine + string.Join(Environment.NewLine, unexplained));

@@ -6,7 +6,8 @@ using Tests.Support;
 namespace Tests.Chapter03;
 
 /// <summary>1.3.2: the scene's own Render sets the clear colour and clears.</summary>
-public class ClearWindowTests
+[TestOf(typeof(ClearWindow))]
+public sealed class ClearWindowTests
 {
     /// <summary>Paints the frame black first, so only the scene's own clear can make it CadetBlue.</summary>
     sealed class BlackFirst(Game scene) : Game

@@ -10,17 +10,10 @@ public class RepositoryDocsTests
     [Test]
     public void TheDocsCheckFindsNoProblems()
     {
-        var problems = DocsCommand.Check(RepositoryRoot(), GameApplication.SceneCatalog.All, out _, out _);
+        var problems = DocsCommand.Check(RepositoryRoot(), GameApplication.SceneCatalog.All, out _, out int pictures);
         Assert.That(problems, Is.Empty,
             $"the docs check found {problems.Count} problem(s):{Environment.NewLine}{string.Join(Environment.NewLine, problems)}");
-    }
-
-    [Test]
-    public void EveryPictureAndPageTheDocsLinkExists()
-    {
-        var problems = DocsCommand.Check(RepositoryRoot(), GameApplication.SceneCatalog.All, out _, out int pictures);
-        Assert.That(problems.Where(p => p.Contains("does not exist")), Is.Empty);
-        Assert.That(pictures, Is.GreaterThan(0), "the chapter pages show goldens");
+        Assert.That(pictures, Is.GreaterThan(0), "the chapter pages show goldens, so the check of their links ran");
     }
 
     [Test]

@@ -8,7 +8,8 @@ namespace Tests.Chapter11;
 
 /// <summary>1.11.11: the head's mirror image (every triangle mirrored about y = 0 by our maths) shows through the
 /// mirror where the mirror is, and nowhere outside it.</summary>
-public class ShadowsReflectionTests
+[TestOf(typeof(PlanarReflection))]
+public sealed class PlanarReflectionTests
 {
     static readonly ObjMesh HeadMesh = ObjLoader.Load(Path.Combine(AppContext.BaseDirectory, AssetPaths.TestObject));
 

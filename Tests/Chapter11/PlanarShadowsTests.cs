@@ -7,7 +7,8 @@ namespace Tests.Chapter11;
 
 /// <summary>1.11.8: the shadow is where the shadow matrix puts it, half as bright as the floor beside it, and
 /// (with the stencil) nowhere off the floor.</summary>
-public class ShadowsPlanarTests
+[TestOf(typeof(PlanarShadows))]
+public sealed class PlanarShadowsTests
 {
     static float Seconds(int frame) => frame * SceneDriver.FixedTimestep;
 

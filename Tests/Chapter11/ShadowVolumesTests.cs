@@ -5,18 +5,20 @@ using Tests.Support;
 
 namespace Tests.Chapter11;
 
-/// <summary>1.11.9 and 1.11.10 draw the same set from the same camera: at floor points the light cannot see
-/// (a ray to it meets the head or the pillar, by our own ray casting) both pictures are dark, elsewhere lit.</summary>
-public class ShadowsVolumeMapTests
+/// <summary>1.11.9 Shadow Volumes: at floor points the light cannot see (a ray to it meets the head or the pillar,
+/// by our own ray casting) the picture is dark, elsewhere lit; 1.11.10's shadow map draws the same set from the same
+/// camera and agrees on every probe; z-pass fails with the camera inside the shadow.</summary>
+[TestOf(typeof(ShadowVolumes))]
+public sealed class ShadowVolumesTests
 {
     // Between the ambient-only floor (0.3 × 0.85 × 255 ≈ 65) and the dimmest lit floor (≈ 150).
-    const int Threshold = 105;
+    internal const int Threshold = 105;
 
-    sealed record Probe(Vector3 World, (int X, int Y) Pixel, bool Shadowed);
+    internal sealed record Probe(Vector3 World, (int X, int Y) Pixel, bool Shadowed);
 
     /// <summary>Floor points on a grid that the camera sees, away from shadow edges (all four neighbours 0.12
     /// away agree), with whether the light is blocked.</summary>
-    static List<Probe> Probes(int frame)
+    internal static List<Probe> Probes(int frame)
     {
         var (eye, target) = ShadowStage.CameraAt(frame * SceneDriver.FixedTimestep);
         var probes = new List<Probe>();
@@ -38,11 +40,12 @@ public class ShadowsVolumeMapTests
         return probes;
     }
 
-    [TestCase("shadow-volumes", 0)]
-    [TestCase("shadow-volumes", 240)]
-    [TestCase("shadow-mapping", 0)]
-    [TestCase("shadow-mapping", 240)]
-    public void FloorIsDarkExactlyWhereTheLightIsBlocked(string sceneId, int frame)
+    [TestCase(0)]
+    [TestCase(240)]
+    public void FloorIsDarkExactlyWhereTheLightIsBlocked(int frame) => AssertFloorDarkWhereTheLightIsBlocked("shadow-volumes", frame);
+
+    /// <summary>The floor probes of <paramref name="frame"/> are dark in <paramref name="sceneId"/> exactly where the ray casts say the light is blocked.</summary>
+    internal static void AssertFloorDarkWhereTheLightIsBlocked(string sceneId, int frame)
     {
         var probes = Probes(frame);
         Assert.That(probes.Count(p => p.Shadowed), Is.GreaterThan(10), "probes in the shadow");

@@ -8,7 +8,8 @@ namespace Tests.Chapter11;
 
 /// <summary>1.11.12: points of the ball whose reflected view ray (our maths: r = d − 2(d·n)n) points at a cube
 /// show that cube's colour — for the cubes on every side, and after the ring has turned.</summary>
-public class ShadowsCubeMapTests
+[TestOf(typeof(CubeMapReflections))]
+public sealed class CubeMapReflectionsTests
 {
     const int W = 800, H = 600;
 

@@ -8,7 +8,8 @@ namespace Tests.Chapter10;
 
 /// <summary>The camera scene under its script: the view our maths builds is the one GL's own matrix calls build,
 /// and the head is where an independent LookAt puts it.</summary>
-public class CameraRenderTests
+[TestOf(typeof(CameraExample))]
+public sealed class CameraExampleTests
 {
     /// <summary>The same camera, but its view matrix made by GL: rotate by -pitch, -yaw, translate by -position.</summary>
     sealed class GLMatrixCamera : CameraExample

@@ -7,7 +7,8 @@ namespace Tests.Chapter11;
 
 /// <summary>1.11.14: along the ball's path (from our maths) the blurred frames hold values between the ball's
 /// colour and the sky, where the single frame holds only the sky.</summary>
-public class ShadowsMotionBlurTests
+[TestOf(typeof(MotionBlur))]
+public sealed class MotionBlurTests
 {
     const int Frame = 20;
     static readonly (int R, int G, int B) Ball = (255, 230, 51);

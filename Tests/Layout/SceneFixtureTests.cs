@@ -1,0 +1,149 @@
+using System.Reflection;
+using GameApplication;
+using GameFramework;
+
+namespace Tests.Layout;
+
+/// <summary>
+/// Tests you can find from a scene: every scene class of the chapters has a fixture of its own in
+/// <c>Tests/ChapterNN</c>, named for it (<c>&lt;Scene&gt;Tests</c>) and marked <c>[TestOf(typeof(Scene))]</c>, besides the
+/// golden and lesson loops every scene is in. The scenes without one are listed below, each with the reason.
+/// </summary>
+public class SceneFixtureTests
+{
+    /// <summary>
+    /// Scene classes without a fixture of their own yet: their checks are still in the per-topic fixtures of their
+    /// chapter named in the reason (1.11 and the first scenes of 1.3, 1.9 and 1.10 are split). An entry goes when its
+    /// fixture is written; the test fails on an entry that has one.
+    /// </summary>
+    public static readonly IReadOnlyDictionary<string, string> Exemptions = new Dictionary<string, string>
+    {
+        ["AttenuationTuner"] = "not split yet: golden and lesson checks only",
+        ["Attributes"] = "not split yet: checked in Chapter04/PrimitiveSceneTests",
+        ["BlendBasics"] = "not split yet: checked in Chapter07/BlendingTests",
+        ["BlendPractice"] = "not split yet: checked in Chapter07/BlendingTests",
+        ["BoxDemo"] = "not split yet: checked in Chapter05/AxesTests, Chapter05/ProbeTests, Chapter05/SpecNumberTests, Chapter05/TransformationTests",
+        ["ColorTrackingDemo"] = "not split yet: checked in Chapter06/LightingModelTests",
+        ["Culling"] = "not split yet: checked in Chapter04/GLStateTests, Chapter04/PrimitiveSceneTests, Chapter05/TransformationTests",
+        ["DirectionalDynamic"] = "not split yet: checked in Chapter06/SceneChecks",
+        ["DirectionalIndependent"] = "not split yet: checked in Chapter06/SceneChecks",
+        ["DirectionalLightDirection"] = "not split yet: checked in Chapter06/LightingModelTests",
+        ["DirectionalOneLight"] = "not split yet: checked in Chapter06/LightingModelTests",
+        ["DirectionalThreeLights"] = "not split yet: checked in Chapter06/LightingModelTests",
+        ["DirectionalTwoLights"] = "not split yet: checked in Chapter06/LightingModelTests",
+        ["DrawArraysExample"] = "not split yet: checked in Chapter10/CubeTests",
+        ["DrawElementsExample"] = "not split yet: checked in Chapter10/CubeTests",
+        ["ErrorsAndHints"] = "not split yet: checked in Chapter04/PrimitiveSceneTests",
+        ["FlashlightScene"] = "not split yet: checked in Chapter06/LightingModelTests",
+        ["FogScene"] = "not split yet: checked in Chapter07/FogTests",
+        ["FrustumCullingExample"] = "not split yet: checked in Chapter10/CullingTests",
+        ["FunctionOrder"] = "not split yet: checked in Chapter05/ProbeTests",
+        ["GridBaseline"] = "not split yet: checked in Chapter05/AxesTests, Chapter05/ProbeTests",
+        ["HalfspaceCullingExample"] = "not split yet: checked in Chapter10/CullingTests",
+        ["HeadlightScene"] = "not split yet: checked in Chapter06/SceneChecks",
+        ["IntersectingAlpha"] = "not split yet: checked in Chapter07/BlendingTests",
+        ["LightingModelDemo"] = "not split yet: checked in Chapter06/LightingModelTests, Chapter06/SceneChecks",
+        ["LightingReview"] = "not split yet: checked in Chapter06/LightingModelTests",
+        ["LightingScene"] = "not split yet: checked in Chapter06/SceneChecks",
+        ["LineSmooth"] = "not split yet: checked in Chapter04/GLStateTests",
+        ["LinesStipple"] = "not split yet: checked in Chapter04/PrimitiveSceneTests",
+        ["LocalLightSample"] = "not split yet: checked in Chapter06/SceneChecks",
+        ["LookAtExample"] = "not split yet: checked in Chapter05/AxesTests, Chapter05/ProbeTests, Chapter05/SpecNumberTests",
+        ["MaterialColors"] = "not split yet: checked in Chapter06/LightingModelTests",
+        ["MaterialSpecular"] = "not split yet: checked in Chapter06/LightingModelTests",
+        ["MaterialTestScene"] = "not split yet: checked in Chapter06/LightingModelTests, Chapter06/SceneChecks",
+        ["MatrixDemo1"] = "not split yet: checked in Chapter05/AxesTests, Chapter05/ProbeTests, Chapter05/TwinTests",
+        ["MatrixDemo1Custom"] = "not split yet: checked in Chapter05/AxesTests, Chapter05/ProbeTests, Chapter05/TwinTests",
+        ["MatrixStacks"] = "not split yet: checked in Chapter05/AxesTests, Chapter05/TransformationTests",
+        ["MatrixStorage"] = "not split yet: checked in Chapter05/AxesTests, Chapter05/ProbeTests, Chapter05/TransformationTests",
+        ["Mipmapping"] = "not split yet: checked in Chapter08/TextureDemoTests",
+        ["MrRoboto"] = "not split yet: checked in Chapter05/AxesTests, Chapter05/ProbeTests, Chapter05/SpecNumberTests, Chapter05/TransformationTests, Chapter05/TwinTests",
+        ["MrRobotoCustom"] = "not split yet: checked in Chapter05/AxesTests, Chapter05/ProbeTests, Chapter05/TransformationTests, Chapter05/TwinTests",
+        ["MrRobotoLookAtCustom"] = "not split yet: checked in Chapter05/AxesTests, Chapter05/ProbeTests, Chapter05/TwinTests",
+        ["MrRobotoOrtho"] = "not split yet: checked in Chapter05/ProbeTests, Chapter05/SpecNumberTests, Chapter05/TwinTests",
+        ["MrRobotoOrthoCustom"] = "not split yet: checked in Chapter05/ProbeTests, Chapter05/TwinTests",
+        ["NormalsDemo"] = "not split yet: checked in Chapter06/SceneChecks",
+        ["OBJLoadingExample"] = "not split yet: checked in Chapter10/ObjModelTests",
+        ["ObjViewer"] = "not split yet: checked in Chapter10/ViewCliTests",
+        ["OrthoAspect"] = "not split yet: checked in Chapter05/AxesTests, Chapter05/ProbeTests, Chapter05/TransformationTests",
+        ["OrthoSample"] = "not split yet: checked in Chapter05/AxesTests, Chapter05/ProbeTests",
+        ["OwnStack"] = "not split yet: checked in Chapter05/AxesTests, Chapter05/ProbeTests, Chapter05/TwinTests",
+        ["OwnStackCustom"] = "not split yet: checked in Chapter05/AxesTests, Chapter05/ProbeTests, Chapter05/TwinTests",
+        ["ParentChild"] = "not split yet: checked in Chapter05/AxesTests, Chapter05/TransformationTests",
+        ["PerspectiveSample"] = "not split yet: checked in Chapter05/AxesTests, Chapter05/ProbeTests, Chapter05/SpecNumberTests",
+        ["PixelPerfect"] = "not split yet: checked in Chapter05/ProbeTests",
+        ["PointLightScene"] = "not split yet: checked in Chapter06/LightingModelTests",
+        ["PointSizes"] = "not split yet: checked in Chapter04/PrimitiveSceneTests",
+        ["PolygonModes"] = "not split yet: checked in Chapter04/PrimitiveSceneTests, Chapter05/TransformationTests",
+        ["PolygonSmooth"] = "not split yet: checked in Chapter04/GLStateTests, Chapter04/PrimitiveSceneTests, Chapter05/TransformationTests",
+        ["QuadsAndPolygons"] = "not split yet: golden and lesson checks only",
+        ["RotateSample"] = "not split yet: checked in Chapter05/AxesTests, Chapter05/ProbeTests, Chapter05/TransformationTests",
+        ["Sample"] = "not split yet: golden and lesson checks only",
+        ["ScaleSample"] = "not split yet: checked in Chapter05/AxesTests, Chapter05/ProbeTests, Chapter05/TransformationTests",
+        ["ShadingModels"] = "not split yet: checked in Chapter06/SceneChecks",
+        ["ShadingTriangle"] = "not split yet: checked in Chapter06/SceneChecks",
+        ["SingleLine"] = "not split yet: checked in Chapter04/PrimitiveSceneTests",
+        ["SinglePoint"] = "not split yet: checked in Chapter04/PrimitiveSceneTests",
+        ["SolarSystem"] = "not split yet: checked in Chapter05/AxesTests, Chapter05/ProbeTests, Chapter05/TransformationTests, Chapter05/TwinTests",
+        ["SolarSystemCustom"] = "not split yet: checked in Chapter05/AxesTests, Chapter05/ProbeTests, Chapter05/TransformationTests, Chapter05/TwinTests",
+        ["SortingObjects"] = "not split yet: checked in Chapter08/SortingTests",
+        ["SplitScreen"] = "not split yet: checked in Chapter05/ProbeTests",
+        ["SpotLightScene"] = "not split yet: checked in Chapter06/LightingModelTests, Chapter06/SceneChecks",
+        ["StateQueries"] = "not split yet: checked in Chapter04/PrimitiveSceneTests",
+        ["StaticLightingScene"] = "not split yet: checked in Chapter06/SceneChecks",
+        ["StipplePattern"] = "not split yet: checked in Chapter04/GLStateTests, Chapter04/PrimitiveSceneTests",
+        ["StripsAndFans"] = "not split yet: golden and lesson checks only",
+        ["TextureFilters"] = "not split yet: checked in Chapter08/TextureDemoTests",
+        ["TextureObjects"] = "not split yet: checked in Chapter08/TextureDemoTests",
+        ["TexturedModelExample"] = "not split yet: checked in Chapter10/TexturedModelTests",
+        ["TexturedPlanes"] = "not split yet: checked in Chapter08/TexturedPlanesTests, Chapter09/SnowExampleTests",
+        ["TexturedPlanesBlended"] = "not split yet: checked in Chapter08/TexturedPlanesTests",
+        ["TexturedPlanesHouses"] = "not split yet: checked in Chapter08/TexturedPlanesTests",
+        ["TexturedPlanesMipmapped"] = "not split yet: golden and lesson checks only",
+        ["TexturedPlanesRepeat"] = "not split yet: checked in Chapter08/TexturedPlanesTests",
+        ["TexturedPlanesSorted"] = "not split yet: checked in Chapter08/TexturedPlanesTests",
+        ["TexturedPlanesTaxi"] = "not split yet: checked in Chapter08/TexturedPlanesTests",
+        ["TexturedPlanesUI"] = "not split yet: checked in Chapter08/TexturedPlanesTests",
+        ["TexturedPlanesWhiteHouses"] = "not split yet: checked in Chapter08/TexturedPlanesTests",
+        ["TexturedPlanesWhiteQuad"] = "not split yet: checked in Chapter08/TexturedPlanesTests",
+        ["TexturedPlanesWrongOrder"] = "not split yet: checked in Chapter08/TexturedPlanesTests",
+        ["TranslateSample"] = "not split yet: checked in Chapter05/AxesTests, Chapter05/ProbeTests, Chapter06/LightingOracle",
+        ["Triangles"] = "not split yet: checked in Chapter04/PrimitiveSceneTests, Chapter11/PlanarReflectionTests, Chapter11/ShadowsGeometry, Chapter11/SilhouetteEdgesTests",
+        ["TwoPoints"] = "not split yet: checked in Chapter04/PrimitiveSceneTests",
+        ["UsingColors"] = "not split yet: checked in Chapter06/SceneChecks",
+        ["VBOExample"] = "not split yet: checked in Chapter10/CubeTests",
+        ["VertexClipped"] = "not split yet: checked in Chapter04/PrimitiveSceneTests",
+        ["WrapModes"] = "not split yet: checked in Chapter08/TextureDemoTests",
+    };
+
+    static IEnumerable<Type> SceneTypes() =>
+        typeof(SceneCatalog).Assembly.GetTypes()
+            .Where(t => t.Namespace?.StartsWith("GameApplication.Chapters", StringComparison.Ordinal) == true
+                && typeof(Game).IsAssignableFrom(t) && !t.IsAbstract)
+            .OrderBy(t => t.FullName, StringComparer.Ordinal);
+
+    /// <summary>The fixtures of the chapter tests that say which scene they test.</summary>
+    static Dictionary<Type, Type> FixturesByScene() =>
+        typeof(SceneFixtureTests).Assembly.GetTypes()
+            .Where(t => t.Namespace?.StartsWith("Tests.Chapter", StringComparison.Ordinal) == true)
+            .Select(t => (Fixture: t, Of: t.GetCustomAttribute<TestOfAttribute>()))
+            .Where(x => x.Of != null)
+            .ToDictionary(x => SceneTypes().Single(s => s.FullName == (string)x.Of!.Properties.Get("TestOf")!), x => x.Fixture);
+
+    [Test]
+    public void EverySceneClassHasAFixtureOfItsOwn()
+    {
+        var fixtures = FixturesByScene();
+        var problems = new List<string>();
+        foreach (var scene in SceneTypes())
+        {
+            bool has = fixtures.TryGetValue(scene, out var fixture);
+            bool exempt = Exemptions.ContainsKey(scene.Name);
+            if (!has && !exempt) problems.Add($"{scene.Name} has no fixture [TestOf(typeof({scene.Name}))] in Tests/ChapterNN");
+            if (has && exempt) problems.Add($"{scene.Name} has its fixture {fixture!.Name}: strike it off {nameof(Exemptions)}");
+            if (has && fixture!.Name != scene.Name + "Tests") problems.Add($"{fixture!.Name} tests {scene.Name}: name it {scene.Name}Tests");
+        }
+        TestContext.Out.WriteLine(string.Join(Environment.NewLine, problems));
+        Assert.That(problems, Is.Empty, string.Join(Environment.NewLine, problems));
+    }
+}
