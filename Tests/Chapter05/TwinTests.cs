@@ -11,15 +11,10 @@ namespace Tests.Chapter05;
 /// </summary>
 public class TwinTests
 {
-    public static readonly Dictionary<string, string> Twins = new()
-    {
-        ["matrix-demo-custom"] = "matrix-demo",
-        ["mr-roboto-ortho-custom"] = "mr-roboto-ortho",
-        ["mr-roboto-lookat-custom"] = "mr-roboto",
-        ["mr-roboto-custom"] = "mr-roboto",
-        ["own-stack-custom"] = "own-stack",
-        ["solar-system-custom"] = "solar-system",
-    };
+    /// <summary>The GL/custom twins, from the catalogue: each "-custom" scene and the scene its SameAs names.</summary>
+    public static readonly Dictionary<string, string> Twins = SceneCatalog.All
+        .Where(s => s.Id.EndsWith("-custom", StringComparison.Ordinal) && s.SameAs != null)
+        .ToDictionary(s => s.Id, s => s.SameAs!.OtherId);
 
     public static IEnumerable<TestCaseData> Cases() =>
         from pair in Twins
@@ -39,7 +34,8 @@ public class TwinTests
     public void EveryCustomSceneHasATwin()
     {
         var customs = SceneCatalog.All.Where(s => s.Id.EndsWith("-custom", StringComparison.Ordinal)).Select(s => s.Id).ToList();
-        Assert.That(customs, Is.EquivalentTo(Twins.Keys));
+        Assert.That(customs, Has.Count.GreaterThanOrEqualTo(6), "the custom scenes of 1.5.10-1.5.11");
+        Assert.That(customs, Is.EquivalentTo(Twins.Keys), "every -custom scene names its GL twin with SameAs");
         var ids = SceneCatalog.All.Select(s => s.Id).ToHashSet();
         Assert.That(Twins.Values.Where(id => !ids.Contains(id)), Is.Empty, "twins that are not in the catalogue");
     }

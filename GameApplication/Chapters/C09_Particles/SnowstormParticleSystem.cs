@@ -44,8 +44,9 @@ public class SnowstormParticleSystem : ParticleSystem
 
     public override void Update(float deltaTime)
     {
-        // Move every live particle; one that reaches the bottom dies: the last live particle takes its
-        // slot (not yet moved this update, so i stays) and a fresh particle goes where that one was.
+        // Move every live particle; one that reaches the bottom dies: it swaps slots with the last live particle
+        // (not yet moved this update, so i stays), and its object waits past the live ones for Emit to reuse it
+        // (InitParticle sets every field), so a death allocates nothing. The rain and the fire of 1.11 kill the same way.
         int i = 0;
         while (i < numParticles)
         {
@@ -53,13 +54,10 @@ public class SnowstormParticleSystem : ParticleSystem
             if (particleList[i].position.Y <= systemOrigin.Y)
             {
                 numParticles--;
-                particleList[i] = particleList[numParticles];
-                particleList[numParticles] = new Particle();
+                (particleList[i], particleList[numParticles]) = (particleList[numParticles], particleList[i]);
+                continue;
             }
-            else
-            {
-                i++;
-            }
+            i++;
         }
 
         // Emit whole particles for the time that has built up; keep the remainder for next time.

@@ -12,13 +12,16 @@ namespace GameApplication.Chapters.C10_Optimization;
 /// </summary>
 public class VBOExample : Game
 {
-    // The exercise's four members: the grid (a static helper here), two buffer handles and a count.
+    // The exercise's four members: the grid, two buffer handles and a count. The grid is made once, in
+    // Initialize, like the buffers: nothing is allocated per frame.
+    protected Grid grid = null!;
     protected int vertexBuffer = -1;
     protected int indexBuffer = -1;
     protected int numIndices = 0;
 
     public override void Initialize()
     {
+        grid = new Grid(true);
         // The arrays are local, as the book makes them: once the data is in GPU memory the CPU copies can go.
         // Consecutive layout: all 8 positions (24 floats), then all 8 colours (24 floats).
         float[] vertexData =
@@ -84,7 +87,7 @@ public class VBOExample : Game
         GL.LoadMatrix(Matrix4.Transpose(lookAt).Matrix);
 
         GL.Disable(EnableCap.DepthTest);
-        new Grid(true).Render();
+        grid.Render();
         GL.Enable(EnableCap.DepthTest);
 
         GL.EnableClientState(ArrayCap.VertexArray);

@@ -45,20 +45,21 @@ public class FireParticleSystem : ParticleSystem
 
     public override void Update(float deltaTime)
     {
+        // The snow's kill loop: advance each live flame; a dead one swaps slots with the last live one (its age and
+        // life come with it) and i stays.
         int i = 0;
         while (i < numParticles)
         {
             age[i] += deltaTime;
+            particleList[i].position = particleList[i].position + particleList[i].velocity * deltaTime;
             if (age[i] >= life[i])
             {
-                // Dead: the last live particle moves into this slot (with its age), as the snow does.
                 numParticles--;
                 (particleList[i], particleList[numParticles]) = (particleList[numParticles], particleList[i]);
                 age[i] = age[numParticles];
                 life[i] = life[numParticles];
                 continue;
             }
-            particleList[i].position = particleList[i].position + particleList[i].velocity * deltaTime;
             i++;
         }
         if (!Emitting) return;

@@ -30,6 +30,7 @@ public class RainParticleSystem : ParticleSystem
 
     public override void Update(float deltaTime)
     {
+        // The snow's kill loop: move each live drop; one that reaches the ground swaps slots with the last live one.
         int i = 0;
         while (i < numParticles)
         {
