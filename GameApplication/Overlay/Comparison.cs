@@ -1,7 +1,8 @@
 using GameApplication.Grading;
 using GameFramework;
-using GameFramework.Hosting;
 using GameFramework.Imaging;
+using GameHosting;
+using GameHosting.Imaging;
 using OpenTK.Graphics;
 
 namespace GameApplication.Overlay;

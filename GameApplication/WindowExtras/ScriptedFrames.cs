@@ -1,6 +1,6 @@
 using GameApplication.Overlay;
 using GameFramework;
-using GameFramework.Hosting;
+using GameHosting;
 using GameFramework.Imaging;
 using OpenTK.Input;
 

@@ -1,7 +1,8 @@
 using GameApplication.Chapters.C08_TextureMapping;
 using GameApplication.Chapters.C09_Particles;
 using GameFramework;
-using GameFramework.Hosting;
+using GameHosting;
+using GameHosting.Imaging;
 using GameFramework.Imaging;
 using GameFramework.Particles;
 using Math_Implementation;

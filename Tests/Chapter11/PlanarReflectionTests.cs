@@ -1,6 +1,6 @@
 using GameApplication.Chapters.C11_AdvancedTopics;
 using GameFramework;
-using GameFramework.Hosting;
+using GameHosting;
 using Math_Implementation;
 using Tests.Support;
 

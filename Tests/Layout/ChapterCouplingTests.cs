@@ -1,5 +1,4 @@
 using System.Text.RegularExpressions;
-using GameApplication;
 using GameFramework;
 using Tests.Support;
 
@@ -13,12 +12,11 @@ namespace Tests.Layout;
 /// </summary>
 public partial class ChapterCouplingTests
 {
-    /// <summary>The chapter helpers later chapters may name, and why (none is a scene).</summary>
-    public static readonly IReadOnlyDictionary<string, string> SharedHelpers = new Dictionary<string, string>
-    {
-        ["C05_Transformations.Grid"] = "1.5.3's grid, which every later chapter draws (\"the later chapters keep using it\")",
-        ["C08_TextureMapping.TextureLoading"] = "1.8.5's LoadGLTexture, called by 1.9's snow scene, the 1.8.12 scene written out again",
-    };
+    /// <summary>
+    /// The chapter helpers later chapters may name, and why (none may be a scene). None today: the 1.5 grid and
+    /// 1.8's LoadGLTexture, which later chapters use, are GameFramework's.
+    /// </summary>
+    public static readonly IReadOnlyDictionary<string, string> SharedHelpers = new Dictionary<string, string>();
 
     [GeneratedRegex(@"\b(?:GameApplication\.)?(?:Chapters\.)?(C\d\d_[A-Za-z]+)(?:\.([A-Za-z_]\w*))?")]
     private static partial Regex ChapterReference();
@@ -54,26 +52,14 @@ public partial class ChapterCouplingTests
         Assert.That(problems, Is.Empty, string.Join(Environment.NewLine, problems));
     }
 
-    [Test]
-    public void The_shared_helpers_are_no_scenes()
-    {
-        var types = typeof(SceneCatalog).Assembly.GetTypes();
-        foreach (var helper in SharedHelpers.Keys)
-        {
-            var type = types.SingleOrDefault(t => t.FullName == $"GameApplication.Chapters.{helper}");
-            Assert.That(type, Is.Not.Null, $"{helper} is listed as a shared helper but does not exist: strike it off");
-            Assert.That(typeof(Game).IsAssignableFrom(type), Is.False, $"{helper} is a scene: a scene is never shared");
-        }
-    }
-
     [TestCase("C11_AdvancedTopics", "using GameApplication.Chapters.C10_Optimization;\nclass A { }", "C10_Optimization")]
     [TestCase("C11_AdvancedTopics", "class A { string p = C10_Optimization.OBJLoadingExample.ModelPath; }", "C10_Optimization.OBJLoadingExample")]
     [TestCase("C09_Particles", "class A : GameApplication.Chapters.C08_TextureMapping.TexturedPlanesUI { }", "C08_TextureMapping.TexturedPlanesUI")]
     public void The_scan_finds_an_import(string chapter, string source, string expected) =>
         Assert.That(Violations(chapter, source), Is.EqualTo(new[] { expected }));
 
-    [TestCase("C09_Particles", "using Grid = GameApplication.Chapters.C05_Transformations.Grid;")]
+    [TestCase("C09_Particles", "using GameFramework;\nclass A { Grid grid = new Grid(true); }")]
     [TestCase("C09_Particles", "// derived from C08_TextureMapping.TexturedPlanesUI once\nnamespace GameApplication.Chapters.C09_Particles;")]
-    public void The_scan_passes_shared_helpers_comments_and_the_own_chapter(string chapter, string source) =>
+    public void The_scan_passes_framework_code_comments_and_the_own_chapter(string chapter, string source) =>
         Assert.That(Violations(chapter, source), Is.Empty);
 }

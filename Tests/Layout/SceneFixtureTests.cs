@@ -44,14 +44,12 @@ public class SceneFixtureTests
         ["IntersectingAlpha"] = "not split yet: checked in Chapter07/BlendingTests",
         ["LightingModelDemo"] = "not split yet: checked in Chapter06/LightingModelTests, Chapter06/SceneChecks",
         ["LightingReview"] = "not split yet: checked in Chapter06/LightingModelTests",
-        ["LightingScene"] = "not split yet: checked in Chapter06/SceneChecks",
         ["LineSmooth"] = "not split yet: checked in Chapter04/GLStateTests",
         ["LinesStipple"] = "not split yet: checked in Chapter04/PrimitiveSceneTests",
         ["LocalLightSample"] = "not split yet: checked in Chapter06/SceneChecks",
         ["LookAtExample"] = "not split yet: checked in Chapter05/AxesTests, Chapter05/ProbeTests, Chapter05/SpecNumberTests",
         ["MaterialColors"] = "not split yet: checked in Chapter06/LightingModelTests",
         ["MaterialSpecular"] = "not split yet: checked in Chapter06/LightingModelTests",
-        ["MaterialTestScene"] = "not split yet: checked in Chapter06/LightingModelTests, Chapter06/SceneChecks",
         ["MatrixDemo1"] = "not split yet: checked in Chapter05/AxesTests, Chapter05/ProbeTests, Chapter05/TwinTests",
         ["MatrixDemo1Custom"] = "not split yet: checked in Chapter05/AxesTests, Chapter05/ProbeTests, Chapter05/TwinTests",
         ["MatrixStacks"] = "not split yet: checked in Chapter05/AxesTests, Chapter05/TransformationTests",
@@ -143,6 +141,8 @@ public class SceneFixtureTests
             if (has && exempt) problems.Add($"{scene.Name} has its fixture {fixture!.Name}: strike it off {nameof(Exemptions)}");
             if (has && fixture!.Name != scene.Name + "Tests") problems.Add($"{fixture!.Name} tests {scene.Name}: name it {scene.Name}Tests");
         }
+        foreach (var name in Exemptions.Keys.Where(n => !SceneTypes().Any(t => t.Name == n)))
+            problems.Add($"{name} is exempt but is no scene class of the chapters: strike it off");
         TestContext.Out.WriteLine(string.Join(Environment.NewLine, problems));
         Assert.That(problems, Is.Empty, string.Join(Environment.NewLine, problems));
     }

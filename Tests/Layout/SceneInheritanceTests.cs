@@ -57,8 +57,10 @@ public class SceneInheritanceTests
             if (depth == MaxDepth && !SharedBases.ContainsKey(type.BaseType!.Name))
                 problems.Add($"{type.Name} derives from {type.BaseType.Name}, which is not a shared base the book builds on ({nameof(SharedBases)})");
         }
-        foreach (var name in SharedBases.Keys.Where(n => !types.Any(t => t.Name == n)))
-            problems.Add($"shared base {name} is no scene class of the chapters any more: strike it off");
+        // A shared base lives in its chapter or, where the exercises start from it too, in GameFramework.
+        var bases = types.Concat(typeof(Game).Assembly.GetTypes().Where(t => typeof(Game).IsAssignableFrom(t))).ToList();
+        foreach (var name in SharedBases.Keys.Where(n => !bases.Any(t => t.Name == n)))
+            problems.Add($"shared base {name} is no scene class any more: strike it off");
         Assert.That(problems, Is.Empty, string.Join(Environment.NewLine, problems));
     }
 
