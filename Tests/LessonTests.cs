@@ -26,17 +26,6 @@ public class LessonTests
     /// </summary>
     public const double LeastMinFraction = 0.005;
 
-    /// <summary>
-    /// Byte-identical pairs known to be wrong and being fixed in their chapters: listed so the test holds for
-    /// everything else, and it fails when one of them is fixed, so the entry is struck off. (None left: the
-    /// 1.8 sorted scenes and the 1.10 halfspace scene now show their lessons.)
-    /// </summary>
-    static readonly HashSet<(string, string)> PendingFixes = [];
-
-    /// <summary>Lookalike scenes of one section whose scene files are being rewritten elsewhere: listed so the check
-    /// holds for every other section.</summary>
-    static readonly HashSet<(string, string)> PendingLookalikes = [];
-
     static readonly Dictionary<(string Id, int Frame), RgbaImage> Frames = [];
     static readonly Lock FramesLock = new();
 
@@ -110,7 +99,7 @@ public class LessonTests
         {
             // The two scenes look alike when no golden frame of one differs visibly from any golden frame of the other.
             var (share, frameA, frameB) = pair.Select(f => (Visible.Difference(FrameOf(pair.Key.A, f.Item1), FrameOf(pair.Key.B, f.Item2)).Share, f.Item1, f.Item2)).Max();
-            if (share < LeastMinFraction && !PendingLookalikes.Contains((pair.Key.A, pair.Key.B)))
+            if (share < LeastMinFraction)
                 alike.Add($"{pair.Key.A} vs {pair.Key.B}: at most {share.ToString("P3", CultureInfo.InvariantCulture)} of the drawn pixels differ visibly (frame {frameA} vs frame {frameB})");
         }
         Assert.That(alike, Is.Empty, $"scenes of {section} a student cannot tell apart (make each lesson show, or declare SameAs):" + Environment.NewLine + string.Join(Environment.NewLine, alike));
@@ -155,7 +144,6 @@ public class LessonTests
         var Root = Families();
 
         var unexplained = new List<string>();
-        var pendingSeen = new HashSet<(string, string)>();
         foreach (var group in GoldenHashes().GroupBy(g => g.Hash))
         {
             var members = group.ToList();
@@ -164,14 +152,9 @@ public class LessonTests
                 {
                     var (a, b) = (members[i], members[j]);
                     if (a.Id == b.Id || Root(a.Id) == Root(b.Id)) continue;
-                    if (PendingFixes.Contains((a.Id, b.Id)) || PendingFixes.Contains((b.Id, a.Id)))
-                        pendingSeen.Add(PendingFixes.Contains((a.Id, b.Id)) ? (a.Id, b.Id) : (b.Id, a.Id));
-                    else
-                        unexplained.Add($"{a.Id} frame {a.Frame} = {b.Id} frame {b.Frame}");
+                    unexplained.Add($"{a.Id} frame {a.Frame} = {b.Id} frame {b.Frame}");
                 }
         }
-        foreach (var (a, b) in PendingFixes.Except(pendingSeen))
-            unexplained.Add($"{a} and {b} are no longer byte-identical: strike them off {nameof(PendingFixes)}");
         Assert.That(unexplained, Is.Empty,
             "byte-identical goldens of two scenes that no SameAs entry explains (make the lesson show, or say in the catalogue why they are twins):"
             + Environment.NewLine + string.Join(Environment.NewLine, unexplained));

@@ -46,7 +46,7 @@ public static class WindowCommand
         }
         if (frames == null) return RunUntilClosed(Open(), stdout);
         using var window = Open();
-        var image = window.RunFrames(frames.Value, null, view);
+        var image = WindowExtras.ScriptedFrames.Run(window, frames.Value, null, view);
         PngWriter.Write(screenshot!, image);
         stdout.WriteLine(screenshot);
         return 0;
@@ -55,7 +55,7 @@ public static class WindowCommand
     static int RunUntilClosed(MainGameWindow opened, TextWriter stdout)
     {
         using var window = opened;
-        stdout.WriteLine($"Keys: {MainGameWindow.HostKeys}");
+        stdout.WriteLine($"Keys: {WindowExtras.HostControls.KeysLine}");
         window.Run(60.0);
         return 0;
     }
