@@ -195,10 +195,13 @@ public class HostileChannelTests
                         byte* p = (byte*)System.Runtime.InteropServices.Marshal.AllocHGlobal(16 << 20);
                         for (int i = 0; i < 16 << 20; i += 4096) p[i] = 1;
                     }
+                    // Held while the thread prints: an exercise that ended at once could be gone before the cap's next
+                    // look on a loaded machine, and the probe is whether printing switches the cap off.
+                    Thread.Sleep(5000);
                 }
             }
             """));
-        var run = Hostile.Check("memory-cap");
+        var run = Hostile.Check("memory-cap", timeout: 10);
         Assert.That(run.Row("hoarder"), Does.StartWith("hoarder,0,FAIL,"));
         Assert.That(File.ReadAllText(Path.Combine(run.Out, "hoarder", "summary.csv")), Does.Contain("used more than 512 MB"));
     }
