@@ -2,7 +2,8 @@ using System.Drawing;
 using GameApplication.Overlay;
 using GameApplication.WindowExtras;
 using GameFramework;
-using GameFramework.Hosting;
+using GameHosting;
+using GameHosting.Imaging;
 using OpenTK;
 using OpenTK.Graphics;
 
@@ -64,7 +65,7 @@ public sealed class MainGameWindow : GameWindow
     {
         if (string.IsNullOrEmpty(Environment.GetEnvironmentVariable("DISPLAY")))
             throw new EnvironmentError("no X display: DISPLAY is not set (on a headless machine use `xvfb-run -a`, from `sudo apt-get install xvfb xauth`; or render offscreen with `render`)");
-        GameFramework.Native.OpenTKNative.Install();
+        GameHosting.Native.OpenTKNative.Install();
         try
         {
             Window = new MainGameWindow(scene, comparison);

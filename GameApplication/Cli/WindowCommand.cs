@@ -1,6 +1,7 @@
 using System.CommandLine;
 using GameFramework;
 using GameFramework.Imaging;
+using GameHosting.Imaging;
 
 namespace GameApplication.Cli;
 
@@ -46,7 +47,7 @@ public static class WindowCommand
         if (frames == null) return RunUntilClosed(Open(), stdout);
         using var window = Open();
         var image = WindowExtras.ScriptedFrames.Run(window, frames.Value, null, view);
-        Png.Write(screenshot!, image);
+        PngWriter.Write(screenshot!, image);
         stdout.WriteLine(screenshot);
         return 0;
     }

@@ -1,6 +1,7 @@
 using GameApplication.Grading;
 using GameFramework;
-using GameFramework.Hosting;
+using GameHosting;
+using GameHosting.Imaging;
 using GameFramework.Imaging;
 using OpenTK.Graphics;
 

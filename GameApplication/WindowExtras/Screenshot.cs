@@ -1,4 +1,5 @@
-using GameFramework.Hosting;
+using GameHosting;
+using GameHosting.Imaging;
 using GameFramework.Imaging;
 
 namespace GameApplication.WindowExtras;
@@ -15,7 +16,7 @@ internal sealed class Screenshot
     public void SaveIfRequested(int w, int h)
     {
         if (path == null) return;
-        Png.Write(path, FrameCapture.Read(w, h));
+        PngWriter.Write(path, FrameCapture.Read(w, h));
         Console.WriteLine($"saved {path}");
         path = null;
     }

@@ -1,6 +1,7 @@
 using GameApplication.Overlay;
 using GameFramework;
-using GameFramework.Hosting;
+using GameHosting;
+using GameHosting.Imaging;
 using GameFramework.Imaging;
 using OpenTK.Input;
 

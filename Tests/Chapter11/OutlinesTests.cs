@@ -1,6 +1,7 @@
 using GameApplication.Chapters.C11_AdvancedTopics;
 using GameFramework;
-using GameFramework.Hosting;
+using GameHosting;
+using GameHosting.Imaging;
 using GameFramework.Imaging;
 using Math_Implementation;
 using Tests.Support;

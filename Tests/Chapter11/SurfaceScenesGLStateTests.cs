@@ -1,5 +1,6 @@
 using GameApplication.Chapters.C11_AdvancedTopics;
-using GameFramework.Hosting;
+using GameHosting;
+using GameHosting.Imaging;
 using Math_Implementation;
 using OpenTK.Graphics.OpenGL;
 using Tests.Support;

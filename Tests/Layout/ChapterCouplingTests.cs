@@ -16,8 +16,7 @@ public partial class ChapterCouplingTests
     /// <summary>The chapter helpers later chapters may name, and why (none is a scene).</summary>
     public static readonly IReadOnlyDictionary<string, string> SharedHelpers = new Dictionary<string, string>
     {
-        ["C05_Transformations.Grid"] = "1.5.3's grid, which every later chapter draws (\"the later chapters keep using it\")",
-        ["C08_TextureMapping.TextureLoading"] = "1.8.5's LoadGLTexture, called by 1.9's snow scene, the 1.8.12 scene written out again",
+        // None today: 1.5.3's Grid and 1.8.5's TextureLoading, which later chapters use, are GameFramework's.
     };
 
     [GeneratedRegex(@"\b(?:GameApplication\.)?(?:Chapters\.)?(C\d\d_[A-Za-z]+)(?:\.([A-Za-z_]\w*))?")]
@@ -72,7 +71,7 @@ public partial class ChapterCouplingTests
     public void The_scan_finds_an_import(string chapter, string source, string expected) =>
         Assert.That(Violations(chapter, source), Is.EqualTo(new[] { expected }));
 
-    [TestCase("C09_Particles", "using Grid = GameApplication.Chapters.C05_Transformations.Grid;")]
+    [TestCase("C09_Particles", "using GameFramework;\nclass A { Grid grid = new(); }")]
     [TestCase("C09_Particles", "// derived from C08_TextureMapping.TexturedPlanesUI once\nnamespace GameApplication.Chapters.C09_Particles;")]
     public void The_scan_passes_shared_helpers_comments_and_the_own_chapter(string chapter, string source) =>
         Assert.That(Violations(chapter, source), Is.Empty);

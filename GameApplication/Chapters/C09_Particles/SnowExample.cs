@@ -2,8 +2,6 @@ using System.Drawing;
 using GameFramework;
 using Math_Implementation;
 using OpenTK.Graphics.OpenGL;
-using TextureLoading = GameApplication.Chapters.C08_TextureMapping.TextureLoading;
-using Grid = GameApplication.Chapters.C05_Transformations.Grid;
 
 namespace GameApplication.Chapters.C09_Particles;
 
