@@ -37,61 +37,62 @@ public sealed class HostControls(MainGameWindow window)
     /// <summary>The key table on one line, printed when the window opens.</summary>
     public static string KeysLine => string.Join(", ", KeyTable.Select(k => $"{k.Keys} {k.Does}"));
 
-    readonly InputManager input = new();
-
-    /// <summary>Reads the host's keys since the last tick and does what they ask.</summary>
+    /// <summary>Handles the host's key presses and typed characters since the last tick, each once and in order.</summary>
     public void Handle()
     {
-        input.Update(window.Input.ForHost());
-        var chars = window.Input.TakeTyped();
+        foreach (var e in window.Input.TakeHostEvents())
+        {
+            if (window.IsExiting) return;
+            if (window.Navigator.Browsing) HandleBrowserKey(window.Navigator, e);
+            else if (!e.IsChar) HandleKey(e);
+        }
+    }
+
+    void HandleKey(KeyEvent e)
+    {
         var navigator = window.Navigator;
         var loop = window.Loop!;
         var comparison = window.Comparison;
-        if (navigator.Browsing)
-        {
-            HandleBrowserKeys(navigator, chars);
-            return;
-        }
-        bool alt = input.KeyDown(Key.AltLeft) || input.KeyDown(Key.AltRight);
-        bool ctrl = input.KeyDown(Key.ControlLeft) || input.KeyDown(Key.ControlRight);
-        if (alt && input.KeyPressed(Key.Enter)) MainGameWindow.ToggleFullscreen();
-        else if (input.KeyPressed(Key.Escape)) window.Exit();
-        else if (comparison != null && input.KeyPressed(Key.F6)) comparison.Flip();
-        else if (comparison != null && input.KeyPressed(Key.F7)) comparison.NextLayout();
-        else if (comparison != null && (input.KeyPressed(Key.PageDown) || input.KeyPressed(Key.PageUp) || input.KeyPressed(Key.F2) || input.KeyPressed(Key.Tab)))
+        var key = e.Key;
+        if (e.Alt && key is Key.Enter or Key.KeypadEnter) MainGameWindow.ToggleFullscreen();
+        else if (key == Key.Escape) window.Exit();
+        else if (comparison != null && key == Key.F6) comparison.Flip();
+        else if (comparison != null && key == Key.F7) comparison.NextLayout();
+        else if (comparison != null && key is Key.PageDown or Key.PageUp or Key.F2 or Key.Tab)
             Console.WriteLine("comparing an exercise: other scenes are not available in this window (F5 restarts both)");
-        else if (input.KeyPressed(Key.PageDown)) SwitchTo(ctrl ? navigator.ChapterStart(+1) : navigator.Index + 1);
-        else if (input.KeyPressed(Key.PageUp)) SwitchTo(ctrl ? navigator.ChapterStart(-1) : navigator.Index - 1);
-        else if (input.KeyPressed(Key.F5)) SwitchTo(navigator.Index);
-        else if (input.KeyPressed(Key.F1)) window.Overlay.ShowingHelp = !window.Overlay.ShowingHelp;
-        else if (input.KeyPressed(Key.F2) || input.KeyPressed(Key.Tab)) navigator.OpenBrowser();
-        else if (input.KeyPressed(Key.F3) || input.KeyPressed(Key.Pause)) loop.Paused = !loop.Paused;
-        else if (input.KeyPressed(Key.F4)) loop.SlowMotion = !loop.SlowMotion;
-        else if (input.KeyPressed(Key.Period) || (loop.Paused && input.KeyPressed(Key.Right)))
+        else if (key == Key.PageDown) SwitchTo(e.Ctrl ? navigator.ChapterStart(+1) : navigator.Index + 1);
+        else if (key == Key.PageUp) SwitchTo(e.Ctrl ? navigator.ChapterStart(-1) : navigator.Index - 1);
+        else if (key == Key.F5) SwitchTo(navigator.Index);
+        else if (key == Key.F1) window.Overlay.ShowingHelp = !window.Overlay.ShowingHelp;
+        else if (key is Key.F2 or Key.Tab) navigator.OpenBrowser();
+        else if (key is Key.F3 or Key.Pause) loop.Paused = !loop.Paused;
+        else if (key == Key.F4) loop.SlowMotion = !loop.SlowMotion;
+        else if (key == Key.Period || (loop.Paused && key == Key.Right))
         {
-            // `.`: pauses if running, then advances exactly one fixed step.
+            // `.`: pauses if running, then advances exactly one fixed step (each press one more).
             loop.Paused = true;
             loop.RequestStep();
         }
-        else if (input.KeyPressed(Key.F12)) window.Screenshot.Request(navigator.Scene.Id);
+        else if (key == Key.F12) window.Screenshot.Request(navigator.Scene.Id);
     }
 
-    void HandleBrowserKeys(SceneNavigator navigator, char[] chars)
+    void HandleBrowserKey(SceneNavigator navigator, KeyEvent e)
     {
         var browser = navigator.Browser;
-        if (input.KeyPressed(Key.Escape) || input.KeyPressed(Key.F2) || input.KeyPressed(Key.Tab)) { navigator.CloseBrowser(); return; }
-        if (input.KeyPressed(Key.Enter) || input.KeyPressed(Key.KeypadEnter))
+        if (e.IsChar) { browser.Type(e.Char); return; }
+        switch (e.Key)
         {
-            navigator.CloseBrowser();
-            if (browser.Highlighted is int chosen) SwitchTo(chosen);
-            return;
+            case Key.Escape or Key.F2 or Key.Tab: navigator.CloseBrowser(); break;
+            case Key.Enter or Key.KeypadEnter:
+                navigator.CloseBrowser();
+                if (browser.Highlighted is int chosen) SwitchTo(chosen);
+                break;
+            case Key.Up: browser.Move(-1); break;
+            case Key.Down: browser.Move(+1); break;
+            case Key.PageUp: browser.Move(-10); break;
+            case Key.PageDown: browser.Move(+10); break;
+            case Key.BackSpace: browser.Backspace(); break;
         }
-        if (input.KeyPressed(Key.Up)) browser.Move(-1);
-        if (input.KeyPressed(Key.Down)) browser.Move(+1);
-        if (input.KeyPressed(Key.PageUp)) browser.Move(-10);
-        if (input.KeyPressed(Key.PageDown)) browser.Move(+10);
-        if (input.KeyPressed(Key.BackSpace)) browser.Backspace();
-        foreach (char c in chars) browser.Type(c);
     }
 
     void SwitchTo(int index)

@@ -51,7 +51,7 @@ internal static class ScriptedFrames
     /// <summary>A tap of <paramref name="key"/> as the keyboard would deliver it, then a tick with a quarter second of real time.</summary>
     static void PressHostKey(MainGameWindow window, Key key)
     {
-        window.Input.PressForHost(key);
+        window.Input.Press(key);
         window.Tick(0.25);
         window.Input.Release(key);
         window.Tick(0.25);

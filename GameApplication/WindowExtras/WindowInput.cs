@@ -4,71 +4,105 @@ using OpenTK.Input;
 
 namespace GameApplication.WindowExtras;
 
+/// <summary>One key press or typed character, in the order the keyboard sent them, with the modifiers held at the time.</summary>
+internal readonly record struct KeyEvent(Key Key, char Char, bool Alt, bool Ctrl)
+{
+    public static KeyEvent Press(Key key, bool alt = false, bool ctrl = false) => new(key, '\0', alt, ctrl);
+    public static KeyEvent Typed(char c) => new(Key.Unknown, c, false, false);
+    public bool IsChar => Char != '\0';
+}
+
 /// <summary>
-/// The window's keyboard and mouse as two readers see them: the companion's own keys (<see cref="HostControls"/>)
-/// and the game's buffered input (1.3.5), each with the keys pressed since its last look, so a tap released
-/// before either looks still counts once.
+/// The window's keyboard and mouse as two readers see them. The companion's own keys (<see cref="HostControls"/>)
+/// arrive as a queue of events, each press handled once however many come between two frames (four Downs move
+/// the browser four rows, Escape Escape closes it and quits). The game's buffered input (1.3.5) is a state per
+/// step, so its presses are queued too and spread over the steps: a key pressed twice before a step is down in
+/// one step, up in the next and down again in the one after, and each press is an edge the scene sees.
 /// </summary>
 internal sealed class WindowInput
 {
     readonly HashSet<Key> keysHeld = [];
     readonly HashSet<MouseButton> buttonsHeld = [];
-    readonly HashSet<Key> hostTapped = [], gameTapped = [];
+    readonly Queue<KeyEvent> hostEvents = new();
+    readonly Queue<Key> gamePresses = new();
+    readonly HashSet<Key> lastGameKeys = []; // the keys down in the game's last step
     readonly HashSet<MouseButton> buttonsTapped = [];
-    readonly Queue<char> typed = new();
     int mouseX, mouseY;
+    bool alt, ctrl;
 
     /// <summary>Listens to the window's key and mouse events.</summary>
     public void Attach(GameWindow window)
     {
-        window.KeyDown += (_, e) => { keysHeld.Add(e.Key); hostTapped.Add(e.Key); gameTapped.Add(e.Key); };
-        window.KeyUp += (_, e) => keysHeld.Remove(e.Key);
-        window.KeyPress += (_, e) => typed.Enqueue(e.KeyChar);
+        window.KeyDown += (_, e) =>
+        {
+            if (e.IsRepeat) return; // auto-repeat is not a press
+            Press(e.Key, e.Alt, e.Control);
+        };
+        window.KeyUp += (_, e) => Release(e.Key);
+        window.KeyPress += (_, e) => hostEvents.Enqueue(KeyEvent.Typed(e.KeyChar));
         window.MouseDown += (_, e) => { buttonsHeld.Add(e.Button); buttonsTapped.Add(e.Button); };
         window.MouseUp += (_, e) => buttonsHeld.Remove(e.Button);
         window.MouseMove += (_, e) => (mouseX, mouseY) = (e.X, e.Y);
     }
 
-    /// <summary>A key going down as the keyboard would deliver it to the host (scripted frames).</summary>
-    public void PressForHost(Key key)
+    /// <summary>A key going down, as the window's KeyDown event delivers it (and scripted frames and tests).</summary>
+    public void Press(Key key, bool alt = false, bool ctrl = false)
     {
         keysHeld.Add(key);
-        hostTapped.Add(key);
+        if (key is Key.AltLeft or Key.AltRight) this.alt = true;
+        if (key is Key.ControlLeft or Key.ControlRight) this.ctrl = true;
+        hostEvents.Enqueue(KeyEvent.Press(key, alt || this.alt, ctrl || this.ctrl));
+        // The host's own keys never reach the game; a paused game keeps at most a burst's worth.
+        if (!HostControls.HostOnlyKeys.Contains(key) && gamePresses.Count < MaxQueuedPresses) gamePresses.Enqueue(key);
     }
 
-    public void Release(Key key) => keysHeld.Remove(key);
+    const int MaxQueuedPresses = 64;
 
-    /// <summary>The characters typed since the last call (the scene browser's filter).</summary>
-    public char[] TakeTyped()
+    /// <summary>A character typed, as the window's KeyPress event delivers it.</summary>
+    public void Type(char c) => hostEvents.Enqueue(KeyEvent.Typed(c));
+
+    public void Release(Key key)
     {
-        var chars = typed.ToArray();
-        typed.Clear();
-        return chars;
+        keysHeld.Remove(key);
+        if (key is Key.AltLeft or Key.AltRight) alt = false;
+        if (key is Key.ControlLeft or Key.ControlRight) ctrl = false;
     }
 
-    /// <summary>What the host sees: every key held or tapped since its last look.</summary>
-    public InputFrame ForHost() => Snapshot(hostTapped, forGame: false);
+    /// <summary>The host's key presses and typed characters since its last look, in order; the game's presses are kept.</summary>
+    public KeyEvent[] TakeHostEvents()
+    {
+        var events = hostEvents.ToArray();
+        hostEvents.Clear();
+        return events;
+    }
+
+    /// <summary>The keys held now (the host's modifiers, Right while paused).</summary>
+    public bool IsHeld(Key key) => keysHeld.Contains(key);
 
     /// <summary>What the game's next step sees: keys and buttons without the host's own; only the mouse while <paramref name="hostHasKeys"/>.</summary>
     public InputFrame ForGame(bool hostHasKeys)
     {
-        var frame = Snapshot(gameTapped, forGame: true);
-        return hostHasKeys ? new InputFrame { MouseX = frame.MouseX, MouseY = frame.MouseY } : frame;
-    }
-
-    InputFrame Snapshot(HashSet<Key> tapped, bool forGame)
-    {
         var frame = new InputFrame { MouseX = mouseX, MouseY = mouseY };
-        frame.Keys.UnionWith(keysHeld);
-        frame.Keys.UnionWith(tapped);
-        tapped.Clear();
-        if (forGame)
+        if (hostHasKeys)
         {
-            frame.Keys.ExceptWith(HostControls.HostOnlyKeys);
-            frame.Buttons.UnionWith(buttonsHeld);
-            frame.Buttons.UnionWith(buttonsTapped);
-            buttonsTapped.Clear();
+            gamePresses.Clear(); // the browser had them
+            lastGameKeys.Clear();
+            return frame;
         }
+        frame.Keys.UnionWith(keysHeld);
+        // This step's presses: the queue up to the first key pressed twice, or down in the last step, which
+        // is up in this one so that its press is an edge in the next.
+        var pressed = new HashSet<Key>();
+        while (gamePresses.TryPeek(out var next) && !pressed.Contains(next) && !lastGameKeys.Contains(next))
+            pressed.Add(gamePresses.Dequeue());
+        foreach (var key in gamePresses) if (lastGameKeys.Contains(key) && !pressed.Contains(key)) frame.Keys.Remove(key);
+        frame.Keys.UnionWith(pressed);
+        lastGameKeys.Clear();
+        lastGameKeys.UnionWith(frame.Keys);
+        frame.Keys.ExceptWith(HostControls.HostOnlyKeys);
+        frame.Buttons.UnionWith(buttonsHeld);
+        frame.Buttons.UnionWith(buttonsTapped);
+        buttonsTapped.Clear();
         return frame;
     }
 }
