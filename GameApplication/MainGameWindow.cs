@@ -40,6 +40,7 @@ public sealed class MainGameWindow : GameWindow
     internal WindowOverlay Overlay { get; } = new();
     internal Comparison? Comparison { get; private init; }
     internal Screenshot Screenshot { get; } = new();
+    internal Timeline Timeline { get; }
     internal InputScript? Script { get; set; } // scripted input instead of the keyboard (ScriptedFrames)
     internal bool ThrowGLErrors { get; set; }
     readonly HostControls controls;
@@ -52,6 +53,7 @@ public sealed class MainGameWindow : GameWindow
         Navigator = new SceneNavigator(scene);
         Comparison = comparison;
         controls = new HostControls(this);
+        Timeline = new Timeline(this);
         VSync = VSyncMode.On; // on by default, but take no chances
         Load += Initialize;
         UpdateFrame += Update;
@@ -142,6 +144,7 @@ public sealed class MainGameWindow : GameWindow
         driver.Start(ClientSize.Width, ClientSize.Height);
         Loop = new FixedStepLoop(driver) { Paused = paused, SlowMotion = slow };
         Comparison?.StartReference(this, Loop);
+        Timeline.Follow(Loop);
         reportedError = false;
         Title = Navigator.Title;
         Navigator.Describe(driver.Game);
@@ -159,7 +162,7 @@ public sealed class MainGameWindow : GameWindow
     {
         if (Loop == null) return;
         controls.Handle();
-        Loop?.Advance(realSeconds, () => Script != null ? Script.FrameAt(Loop.Frame + 1) : Input.ForGame(hostHasKeys: Navigator.Browsing));
+        Loop?.Advance(realSeconds, () => Script != null ? Script.FrameAt(Loop.Frame + 1) : Input.ForGame(hostHasKeys: Navigator.Browsing || Timeline.Typing));
     }
 
     /// <summary>The game's frame (after the CadetBlue clear), without the overlay.</summary>
@@ -173,7 +176,7 @@ public sealed class MainGameWindow : GameWindow
     }
 
     internal void DrawOverlay() => Overlay.Draw(Navigator, new HostStatus(Loop?.Frame ?? 0, Overlay.Fps, Loop?.Paused ?? false,
-        Loop?.SlowMotion ?? false, Comparison?.Describe()), ClientSize.Width, ClientSize.Height);
+        Loop?.SlowMotion ?? false, Comparison?.Describe(), Timeline.Typed), ClientSize.Width, ClientSize.Height);
 
     /// <summary>Renders, then reports a GL error once on the console (or throws it, under <see cref="ThrowGLErrors"/>).</summary>
     void RenderChecked(SceneDriver driver, string what)

@@ -14,7 +14,7 @@ public static class WindowCommand
     public static Command Build()
     {
         var id = new Argument<string?>("id") { Description = "Scene to open (default: the first).", Arity = ArgumentArity.ZeroOrOne };
-        var frames = OptionValues.OptionalInt("--frames", "Run this many fixed 1/60 s frames, save the last with --screenshot, and exit", 1, OptionValues.MaxFrame);
+        var frames = OptionValues.OptionalInt("--frames", "Run this many fixed 1/60 s frames, save the last with --screenshot, and exit (0: the render before any update)", 0, OptionValues.MaxFrame);
         var screenshot = new Option<string?>("--screenshot") { Description = "PNG file for the last frame (with --frames)." };
         var assembly = new Option<string?>("--assembly") { Description = "An exercise: the student's .dll with its [Exercise(\"<id>\")] class, shown against the reference (F6 flips, F7 side by side / diff)." };
         var student = new Option<bool>("--student") { Description = "An exercise: the in-tree starter of GameApplication/Exercises against the reference." };

@@ -9,7 +9,7 @@ namespace GameApplication.Overlay;
 /// <param name="Frame">The frame on screen: how many 1/60 s steps the scene has run.</param>
 /// <param name="Fps">Frames per second the window draws (real time).</param>
 /// <param name="Mode">The student-vs-reference view, or null outside an exercise comparison.</param>
-public sealed record HostStatus(int Frame, double Fps, bool Paused, bool SlowMotion, string? Mode = null);
+public sealed record HostStatus(int Frame, double Fps, bool Paused, bool SlowMotion, string? Mode = null, string? TypedFrame = null);
 
 /// <summary>The text of the F1 help overlay and the status line; pure, so it is tested without GL.</summary>
 public static class HelpScreen
@@ -23,6 +23,7 @@ public static class HelpScreen
         if (status.Paused) line += "  PAUSED (. or Right steps 1/60 s)";
         if (status.SlowMotion) line += string.Create(CultureInfo.InvariantCulture, $"  SLOW MOTION x{FixedStepLoop.SlowMotionSpeed:0.##}");
         if (status.Mode != null) line += $"  {status.Mode}";
+        if (status.TypedFrame != null) line += $"  go to frame: {status.TypedFrame}_ (Enter)";
         return line;
     }
 

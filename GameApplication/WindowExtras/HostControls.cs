@@ -19,6 +19,9 @@ public sealed class HostControls(MainGameWindow window)
         ("F2 or Tab", "scene browser (type to filter)"),
         ("F3 or Pause", "pause/resume the scene's Update"),
         (". or Right", "paused: one 1/60 s step"),
+        (",", "one frame back (replayed from 0)"),
+        ("F8", "go to frame: type its number, Enter"),
+        ("F9", "next golden frame"),
         ("F4", "slow motion (x0.25) on/off"),
         ("PageDown/PageUp", "next/previous scene"),
         ("Ctrl+PageDown/PageUp", "next/previous chapter"),
@@ -32,7 +35,7 @@ public sealed class HostControls(MainGameWindow window)
 
     /// <summary>The keys the window takes for itself, never passed to a scene.</summary>
     public static readonly IReadOnlySet<Key> HostOnlyKeys = new HashSet<Key>
-        { Key.F1, Key.F2, Key.Tab, Key.F3, Key.Pause, Key.Period, Key.F4, Key.F5, Key.F6, Key.F7, Key.F12, Key.PageUp, Key.PageDown };
+        { Key.F1, Key.F2, Key.Tab, Key.F3, Key.Pause, Key.Period, Key.F4, Key.F5, Key.F6, Key.F7, Key.F8, Key.F9, Key.Comma, Key.F12, Key.PageUp, Key.PageDown };
 
     /// <summary>The key table on one line, printed when the window opens.</summary>
     public static string KeysLine => string.Join(", ", KeyTable.Select(k => $"{k.Keys} {k.Does}"));
@@ -44,6 +47,7 @@ public sealed class HostControls(MainGameWindow window)
         {
             if (window.IsExiting) return;
             if (window.Navigator.Browsing) HandleBrowserKey(window.Navigator, e);
+            else if (window.Timeline.Typing) window.Timeline.Handle(e);
             else if (!e.IsChar) HandleKey(e);
         }
     }
@@ -73,6 +77,9 @@ public sealed class HostControls(MainGameWindow window)
             loop.Paused = true;
             loop.RequestStep();
         }
+        else if (key == Key.Comma) window.Timeline.StepBack();
+        else if (key == Key.F8) window.Timeline.StartTyping();
+        else if (key == Key.F9) window.Timeline.NextGolden();
         else if (key == Key.F12) window.Screenshot.Request(navigator.Scene.Id);
     }
 

@@ -25,7 +25,7 @@ internal sealed class WindowOverlay : IDisposable
             text.Draw(navigator.Browser.Lines(text.Rows(h), text.Columns(w), Cli.GalleryCommand.ChapterTitles), w, h);
         else if (ShowingHelp)
             text.Draw(HelpScreen.Lines(navigator.Scene, navigator.Position, status, HostControls.KeyTable, text.Columns(w)), w, h);
-        else if (status.Paused || status.SlowMotion || status.Mode != null)
+        else if (status.Paused || status.SlowMotion || status.Mode != null || status.TypedFrame != null)
             text.Draw([new OverlayLine(HelpScreen.StatusLine(status), Color.FromArgb(160, 255, 160))], w, h, atBottom: true);
     }
 

@@ -48,7 +48,7 @@ public class BadInputTests
     [TestCase("render", "clear-window", "--frame", "-1", "--frame -1 is outside 0..100000")]
     [TestCase("render", "clear-window", "--frame", "1e3", "--frame '1e3' is not a whole number")]
     [TestCase("window", "--frames", "abc", "--frames 'abc' is not a whole number")]
-    [TestCase("window", "--frames", "0", "--frames 0 is outside 1..100000")]
+    [TestCase("window", "--frames", "-1", "--frames -1 is outside 0..100000")]
     [TestCase("view", "x.obj", "--frame", "100001", "--frame 100001 is outside 0..100000")]
     [TestCase("bench", "--seconds", "1e309", "--seconds '1e309' is not a number of seconds")]
     [TestCase("bench", "--triangles", "1", "--triangles 1 is outside 2..20000000")]

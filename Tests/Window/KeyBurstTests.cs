@@ -10,6 +10,9 @@ namespace Tests.Window;
 /// window's queue inside one tick, to the game's buffered input (no window) and to the companion's own keys
 /// (a real window under Xvfb).
 /// </summary>
+// The window runs its scene in this process, with the process's one texture and mesh manager, which the
+// offscreen fixtures on the other thread use too: it runs alone.
+[NonParallelizable]
 public class KeyBurstTests
 {
     static void Tap(WindowInput input, Key key)
