@@ -118,6 +118,7 @@ public sealed class MainGameWindow : GameWindow
     void Render(object? sender, FrameEventArgs e)
     {
         Overlay.CountFrame(e.Time);
+        Screenshot.CountFrame();
         if (Loop != null)
         {
             RenderGame();
@@ -176,7 +177,7 @@ public sealed class MainGameWindow : GameWindow
     }
 
     internal void DrawOverlay() => Overlay.Draw(Navigator, new HostStatus(Loop?.Frame ?? 0, Overlay.Fps, Loop?.Paused ?? false,
-        Loop?.SlowMotion ?? false, Comparison?.Describe(), Timeline.Typed), ClientSize.Width, ClientSize.Height);
+        Loop?.SlowMotion ?? false, Comparison?.Describe(), Timeline.Typed), Screenshot.Notice, ClientSize.Width, ClientSize.Height);
 
     /// <summary>Renders, then reports a GL error once on the console (or throws it, under <see cref="ThrowGLErrors"/>).</summary>
     void RenderChecked(SceneDriver driver, string what)

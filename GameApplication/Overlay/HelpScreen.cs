@@ -41,10 +41,36 @@ public static class HelpScreen
         lines.Add(OverlayLine.Plain(""));
         Add("Scene keys: " + (scene.Keys.Length > 0 ? scene.Keys : "none"), Key);
         Add("Window keys:", Key);
-        foreach (var (keys, does) in hostKeys) Add($"  {keys,-22} {does}", Key);
+        foreach (var (keys, does) in hostKeys) foreach (var l in KeyRow(keys, does, columns)) lines.Add(new(l, Key));
         lines.Add(OverlayLine.Plain(""));
         Add(StatusLine(status), Status);
         return lines;
+    }
+
+    /// <summary>A row of the key table: the keys in their column, what they do wrapped under itself (a hanging indent); narrow, the keys on a line of their own.</summary>
+    public static IEnumerable<string> KeyRow(string keys, string does, int columns)
+    {
+        string prefix = $"  {keys,-22} ";
+        if (columns - prefix.Length < 16) prefix = "    ";
+        var rows = new List<string>();
+        if (prefix.Length == 4) rows.Add(Abbreviate("  " + keys, columns));
+        var wrapped = Wrap(does, Math.Max(1, columns - prefix.Length)).ToList();
+        for (int i = 0; i < wrapped.Count; i++)
+            rows.Add((i == 0 ? prefix : new string(' ', prefix.Length)) + wrapped[i]);
+        return rows;
+    }
+
+    /// <summary>
+    /// <paramref name="text"/> if it fits in <paramref name="columns"/>, else its words that fit followed by "...";
+    /// only a first word longer than the line is cut.
+    /// </summary>
+    public static string Abbreviate(string text, int columns)
+    {
+        if (text.Length <= columns) return text;
+        int room = Math.Max(0, columns - 3);
+        int end = text.LastIndexOf(' ', Math.Min(room, text.Length - 1));
+        while (end > 0 && text[end - 1] == ' ') end--;
+        return (end > 0 ? text[..end] : text[..room]) + "...";
     }
 
     /// <summary>Splits at spaces so no line is longer than <paramref name="columns"/> (a longer word is cut).</summary>
@@ -54,6 +80,7 @@ public static class HelpScreen
         foreach (var word in text.Split(' '))
         {
             var w = word;
+            if (w.Length == 0 && line.Length == 0) continue; // the spaces of an indent or between two words
             while (w.Length > columns)
             {
                 if (line.Length > 0) { yield return line; line = ""; }

@@ -67,11 +67,9 @@ public sealed class SceneBrowser(IReadOnlyList<SceneInfo> scenes)
     /// </summary>
     public IReadOnlyList<OverlayLine> Lines(int rows, int columns, IReadOnlyDictionary<string, string> chapterTitles)
     {
-        var header = new List<OverlayLine>
-        {
-            new(Fit($"Scenes {Matches.Count}/{scenes.Count}  filter: {Filter}_", columns), Color.White),
-            new(Fit("type to filter (id, title, section)  Up/Down PageUp/PageDown move  Enter open  Esc/F2 close", columns), Dim),
-        };
+        var header = new List<OverlayLine>();
+        foreach (var l in HelpScreen.Wrap($"Scenes {Matches.Count}/{scenes.Count}  filter: {Filter}_", columns)) header.Add(new(l, Color.White));
+        foreach (var l in HelpScreen.Wrap("type to filter (id, title, section)  Up/Down PageUp/PageDown move  Enter open  Esc/F2 close", columns)) header.Add(new(l, Dim));
         var body = new List<OverlayLine>();
         int highlightedLine = 0;
         string? chapter = null, section = null;
@@ -100,5 +98,5 @@ public sealed class SceneBrowser(IReadOnlyList<SceneInfo> scenes)
         return header.Concat(body.Skip(first).Take(room)).ToList();
     }
 
-    static string Fit(string text, int columns) => text.Length <= columns ? text : text[..columns];
+    static string Fit(string text, int columns) => HelpScreen.Abbreviate(text, columns);
 }

@@ -8,16 +8,32 @@ namespace GameApplication.WindowExtras;
 internal sealed class Screenshot
 {
     string? path;
+    int noticeFrames;
 
-    public void Request(string sceneId) =>
-        path = $"screenshot-{sceneId}-{DateTime.Now.ToString("yyyyMMdd-HHmmss", System.Globalization.CultureInfo.InvariantCulture)}.png";
+    /// <summary>How many rendered frames the "saved" line stays on screen (three seconds at 60 Hz).</summary>
+    public const int NoticeFrames = 180;
+
+    /// <summary>"saved /full/path.png" for a while after F12, shown at the bottom of the window; null otherwise.</summary>
+    public string? Notice { get; private set; }
+
+    /// <summary>Asks for the next frame, saved in <paramref name="folder"/> (the current folder by default).</summary>
+    public void Request(string sceneId, string folder = "") =>
+        path = Path.Combine(folder, $"screenshot-{sceneId}-{DateTime.Now.ToString("yyyyMMdd-HHmmss", System.Globalization.CultureInfo.InvariantCulture)}.png");
 
     /// <summary>Saves the frame in the window's back buffer if one was requested.</summary>
     public void SaveIfRequested(int w, int h)
     {
         if (path == null) return;
         PngWriter.Write(path, FrameCapture.Read(w, h));
-        Console.WriteLine($"saved {path}");
+        Notice = $"saved {Path.GetFullPath(path)}";
+        noticeFrames = NoticeFrames;
+        Console.WriteLine(Notice);
         path = null;
+    }
+
+    /// <summary>One rendered frame of the notice gone.</summary>
+    public void CountFrame()
+    {
+        if (noticeFrames > 0 && --noticeFrames == 0) Notice = null;
     }
 }

@@ -19,14 +19,24 @@ internal sealed class WindowOverlay : IDisposable
         if (seconds > 0) fps = fps == 0 ? 1 / seconds : fps * 0.9 + 0.1 / seconds;
     }
 
-    public void Draw(SceneNavigator navigator, HostStatus status, int w, int h)
+    public void Draw(SceneNavigator navigator, HostStatus status, string? notice, int w, int h)
     {
         if (navigator.Browsing)
             text.Draw(navigator.Browser.Lines(text.Rows(h), text.Columns(w), Cli.GalleryCommand.ChapterTitles), w, h);
         else if (ShowingHelp)
             text.Draw(HelpScreen.Lines(navigator.Scene, navigator.Position, status, HostControls.KeyTable, text.Columns(w)), w, h);
-        else if (status.Paused || status.SlowMotion || status.Mode != null || status.TypedFrame != null)
-            text.Draw([new OverlayLine(HelpScreen.StatusLine(status), Color.FromArgb(160, 255, 160))], w, h, atBottom: true);
+        else if (StatusLines(status, notice, text.Columns(w)) is { Count: > 0 } lines)
+            text.Draw(lines, w, h, atBottom: true);
+    }
+
+    /// <summary>The status line while paused, slowed, comparing or typing a frame number, wrapped, and the screenshot's notice under it.</summary>
+    public static IReadOnlyList<OverlayLine> StatusLines(HostStatus status, string? notice, int columns)
+    {
+        var lines = new List<OverlayLine>();
+        if (status.Paused || status.SlowMotion || status.Mode != null || status.TypedFrame != null)
+            lines.AddRange(HelpScreen.Wrap(HelpScreen.StatusLine(status), columns).Select(l => new OverlayLine(l, Color.FromArgb(160, 255, 160))));
+        if (notice != null) lines.AddRange(HelpScreen.Wrap(notice, columns).Select(l => new OverlayLine(l, Color.FromArgb(255, 230, 90))));
+        return lines;
     }
 
     /// <summary>The exercise comparison's side-by-side and diff images.</summary>

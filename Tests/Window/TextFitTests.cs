@@ -1,0 +1,120 @@
+using GameApplication;
+using GameApplication.Overlay;
+using GameApplication.WindowExtras;
+using GameFramework.Imaging;
+using GameHosting;
+using OpenTK.Graphics.OpenGL;
+
+namespace Tests.Window;
+
+/// <summary>
+/// The overlay's text fits the window: the help, the status line and the browser are laid out for the window's
+/// width and drawn into a framebuffer twice as wide, where any text past the window's right edge would show;
+/// no word is cut (a word of a laid-out line is a word of the text, or a whole word before "...").
+/// </summary>
+public class TextFitTests
+{
+    const int H = 600;
+    static readonly HostStatus Status = new(1234, 59.6, Paused: true, SlowMotion: true, "student: box-demo  F6: reference  diff 12.34 %", "42");
+
+    static IEnumerable<TestCaseData> Layouts()
+    {
+        foreach (int w in new[] { 500, 800, 1280 })
+        {
+            yield return new TestCaseData(w, "help").SetName($"HelpFitsAt{w}px");
+            yield return new TestCaseData(w, "status").SetName($"StatusLineFitsAt{w}px");
+            yield return new TestCaseData(w, "browser").SetName($"BrowserFitsAt{w}px");
+        }
+    }
+
+    /// <summary>The lines laid out for <paramref name="columns"/>, and the same text unbroken.</summary>
+    static (IReadOnlyList<OverlayLine> Lines, IReadOnlyList<OverlayLine> Whole) Layout(string what, int columns)
+    {
+        var scene = SceneCatalog.Find("mr-roboto");
+        switch (what)
+        {
+            case "help":
+                return (HelpScreen.Lines(scene, "15/163", Status, HostControls.KeyTable, columns),
+                        HelpScreen.Lines(scene, "15/163", Status, HostControls.KeyTable, 100_000));
+            case "status":
+                return (HelpScreen.Wrap(HelpScreen.StatusLine(Status), columns).Select(OverlayLine.Plain).ToList(),
+                        [OverlayLine.Plain(HelpScreen.StatusLine(Status))]);
+            default:
+                var browser = new SceneBrowser(SceneCatalog.All);
+                browser.Open(SceneCatalog.IndexOf(scene));
+                return (browser.Lines(40, columns, GameApplication.Cli.GalleryCommand.ChapterTitles), browser.Lines(1000, 100_000, GameApplication.Cli.GalleryCommand.ChapterTitles));
+        }
+    }
+
+    [TestCaseSource(nameof(Layouts))]
+    public void TheTextIsDrawnInsideTheWindowWithWholeWords(int width, string what)
+    {
+        using var context = new OffscreenContext(2 * width, H);
+        using var overlay = new OverlayText();
+        var (lines, whole) = Layout(what, overlay.Columns(width));
+        GL.ClearColor(0f, 0f, 0f, 1f);
+        GL.Clear(ClearBufferMask.ColorBufferBit);
+        overlay.Draw(lines, 2 * width, H);
+        GLCheck.ThrowIfError("drawing the overlay");
+        var image = context.ReadPixels();
+        int right = RightmostLitColumn(image);
+        TestContext.Out.WriteLine($"{what} at {width} px: {lines.Count} lines, text drawn up to x = {right}");
+        Assert.That(right, Is.GreaterThan(width / 4), "some text was drawn");
+        Assert.That(right, Is.LessThan(width), $"the {what} text runs past the {width} px window");
+
+        var words = whole.SelectMany(l => l.Text.Split(' ', StringSplitOptions.RemoveEmptyEntries)).ToHashSet();
+        foreach (var line in lines)
+            foreach (var word in line.Text.Split(' ', StringSplitOptions.RemoveEmptyEntries))
+            {
+                string w = word.EndsWith("...", StringComparison.Ordinal) && line.Text.EndsWith(word, StringComparison.Ordinal) && !words.Contains(word) ? word[..^3] : word;
+                Assert.That(words, Does.Contain(w), $"'{word}' in \"{line.Text}\" is a cut word");
+            }
+    }
+
+    [Test]
+    public void AnAbbreviationEndsAtAWord()
+    {
+        Assert.That(HelpScreen.Abbreviate("mr-roboto  Mr.Roboto walking", 24), Is.EqualTo("mr-roboto  Mr.Roboto..."));
+        Assert.That(HelpScreen.Abbreviate("short", 24), Is.EqualTo("short"));
+        // Wide: what the key does wrapped under itself; narrow: the keys on a line of their own.
+        Assert.That(HelpScreen.KeyRow("F8", "go to frame: type its number, Enter", 45).ToList(),
+            Is.EqualTo(new[] { "  F8" + new string(' ', 21) + "go to frame: type", new string(' ', 25) + "its number, Enter" }));
+        Assert.That(HelpScreen.KeyRow("F8", "go to frame: type its number, Enter", 30).ToList(),
+            Is.EqualTo(new[] { "  F8", "    go to frame: type its", "    number, Enter" }));
+    }
+
+    static int RightmostLitColumn(RgbaImage image)
+    {
+        int right = -1;
+        for (int y = 0; y < image.Height; y++)
+            for (int x = image.Width - 1; x > right; x--)
+            {
+                int i = (y * image.Width + x) * 4;
+                if (image.Pixels[i] + image.Pixels[i + 1] + image.Pixels[i + 2] > 0) { right = x; break; }
+            }
+        return right;
+    }
+}
+
+/// <summary>F12 says on screen where the screenshot went, for a few seconds.</summary>
+public class ScreenshotNoticeTests
+{
+    [Test]
+    public void TheSavedPathIsShownUnderTheStatusThenGoes()
+    {
+        string folder = Path.Combine(TestContext.CurrentContext.WorkDirectory, $"shot-{Environment.ProcessId}");
+        Directory.CreateDirectory(folder);
+        using var context = new OffscreenContext(64, 48);
+        var screenshot = new Screenshot();
+        screenshot.Request("clear-window", folder);
+        Assert.That(screenshot.Notice, Is.Null, "nothing saved yet");
+        screenshot.SaveIfRequested(64, 48);
+        string saved = Directory.GetFiles(folder, "screenshot-clear-window-*.png").Single();
+        Assert.That(screenshot.Notice, Is.EqualTo($"saved {saved}"));
+        var lines = WindowOverlay.StatusLines(new HostStatus(3, 60, Paused: false, SlowMotion: false), screenshot.Notice, 1000);
+        Assert.That(lines.Select(l => l.Text), Is.EqualTo(new[] { $"saved {saved}" }), "shown on screen even when the status line is not");
+        for (int i = 0; i < Screenshot.NoticeFrames; i++) screenshot.CountFrame();
+        Assert.That(screenshot.Notice, Is.Null, "gone after its frames");
+        Directory.Delete(folder, recursive: true);
+    }
+}
