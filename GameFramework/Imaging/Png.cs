@@ -1,9 +1,8 @@
 using StbImageSharp;
-using StbImageWriteSharp;
 
 namespace GameFramework.Imaging;
 
-/// <summary>PNG in and out through StbImageSharp/StbImageWriteSharp (System.Drawing.Bitmap does not work on Linux).</summary>
+/// <summary>PNG in through StbImageSharp, out through <see cref="PngWriter"/> (System.Drawing.Bitmap does not work on Linux).</summary>
 public static class Png
 {
     /// <summary>Reads a PNG (or any format stb reads) as RGBA, rows top first.</summary>
@@ -55,18 +54,13 @@ public static class Png
         return new RgbaImage(result.Width, result.Height, result.Data);
     }
 
-    public static byte[] Encode(RgbaImage image)
-    {
-        using var stream = new MemoryStream();
-        new ImageWriter().WritePng(image.Pixels, image.Width, image.Height, StbImageWriteSharp.ColorComponents.RedGreenBlueAlpha, stream);
-        return stream.ToArray();
-    }
+    public static byte[] Encode(RgbaImage image, PngCompression compression = PngCompression.Fast) => PngWriter.Encode(image, compression);
 
     /// <summary>Writes <paramref name="image"/> as PNG, creating the folder; under a temporary name first, so an
     /// interrupted write never leaves a truncated PNG under the real name.</summary>
     /// <exception cref="IOException">The path cannot be written; the message names it.</exception>
-    public static void Write(string path, RgbaImage image)
+    public static void Write(string path, RgbaImage image, PngCompression compression = PngCompression.Fast)
     {
-        AtomicFile.Write(path, Encode(image));
+        AtomicFile.Write(path, Encode(image, compression));
     }
 }
