@@ -18,6 +18,7 @@ public static class Program
         CultureInfo.DefaultThreadCurrentCulture = CultureInfo.DefaultThreadCurrentUICulture = CultureInfo.InvariantCulture;
         CultureInfo.CurrentCulture = CultureInfo.CurrentUICulture = CultureInfo.InvariantCulture;
         Interrupt.Install();
+        if (args.Length == 0 || HeapThresholds.RenderingCommands.Contains(args[0])) HeapThresholds.KeepHeap();
         return Run(args, Console.Out, Console.Error);
     }
 

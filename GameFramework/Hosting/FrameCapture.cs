@@ -1,3 +1,5 @@
+using System.Numerics;
+using System.Runtime.InteropServices;
 using GameFramework.Imaging;
 using OpenTK.Graphics.OpenGL;
 
@@ -13,12 +15,48 @@ public static class FrameCapture
     /// </summary>
     public static RgbaImage Read(int width, int height, bool keepAlpha = false)
     {
+        var image = new RgbaImage(width, height);
+        ReadInto(image, keepAlpha);
+        return image;
+    }
+
+    /// <summary>
+    /// <see cref="Read"/> into an image of the frame's size that the caller keeps from frame to frame: GL writes
+    /// straight into its pixels (bottom row first, as GL stores them) and the rows are then swapped in place, so
+    /// a frame costs no allocation.
+    /// </summary>
+    public static unsafe void ReadInto(RgbaImage image, bool keepAlpha = false)
+    {
+        int width = image.Width, height = image.Height;
         GL.Finish();
         GL.PixelStore(PixelStoreParameter.PackAlignment, 1);
-        var bottomUp = new byte[width * height * 4];
-        GL.ReadPixels(0, 0, width, height, PixelFormat.Rgba, PixelType.UnsignedByte, bottomUp);
-        if (!keepAlpha)
-            for (int i = 3; i < bottomUp.Length; i += 4) bottomUp[i] = 255;
-        return RgbaImage.FromBottomUp(width, height, bottomUp);
+        fixed (byte* pixels = image.Pixels)
+            GL.ReadPixels(0, 0, width, height, PixelFormat.Rgba, PixelType.UnsignedByte, (IntPtr)pixels);
+        int stride = width * 4;
+        Span<byte> spare = stride <= 16384 ? stackalloc byte[stride] : new byte[stride];
+        for (int top = 0, bottom = height - 1; top < bottom; top++, bottom--)
+        {
+            var upper = image.Pixels.AsSpan(top * stride, stride);
+            var lower = image.Pixels.AsSpan(bottom * stride, stride);
+            upper.CopyTo(spare);
+            lower.CopyTo(upper);
+            spare.CopyTo(lower);
+        }
+        if (!keepAlpha) MakeOpaque(image.Pixels);
+    }
+
+    static void MakeOpaque(byte[] rgba)
+    {
+        var pixels = MemoryMarshal.Cast<byte, uint>(rgba.AsSpan());
+        uint alpha = BitConverter.IsLittleEndian ? 0xFF000000u : 0x000000FFu;
+        int i = 0;
+        if (Vector.IsHardwareAccelerated)
+        {
+            var vectors = MemoryMarshal.Cast<uint, Vector<uint>>(pixels);
+            var mask = new Vector<uint>(alpha);
+            for (int v = 0; v < vectors.Length; v++) vectors[v] |= mask;
+            i = vectors.Length * Vector<uint>.Count;
+        }
+        for (; i < pixels.Length; i++) pixels[i] |= alpha;
     }
 }

@@ -11,8 +11,24 @@ namespace GameFramework.Hosting;
 /// </summary>
 public static class OffscreenHost
 {
+    /// <summary>The wanted frames, each a copy the caller keeps.</summary>
     public static IReadOnlyList<(int Frame, RgbaImage Image)> Render(
         Func<Game> create, IEnumerable<int> frames, int width, int height, InputScript? script = null, bool everyFrame = false, bool keepAlpha = false)
+    {
+        var result = new List<(int, RgbaImage)>();
+        RenderEach(create, frames, width, height, (frame, image) => result.Add((frame, new RgbaImage(width, height, (byte[])image.Pixels.Clone()))),
+            script, everyFrame, keepAlpha);
+        return result;
+    }
+
+    /// <summary>
+    /// The wanted frames handed to <paramref name="onFrame"/> in order, as they are rendered. The image is one
+    /// buffer read into again for the next frame (valid only during the call, copy what you keep), so memory does
+    /// not grow with the number of frames and a frame allocates nothing.
+    /// </summary>
+    public static void RenderEach(
+        Func<Game> create, IEnumerable<int> frames, int width, int height, Action<int, RgbaImage> onFrame,
+        InputScript? script = null, bool everyFrame = false, bool keepAlpha = false)
     {
         var wanted = frames.Distinct().Order().ToArray();
         if (wanted.Length == 0) throw new ArgumentException("no frames to render", nameof(frames));
@@ -22,7 +38,7 @@ public static class OffscreenHost
         using var context = new OffscreenContext(width, height);
         var driver = new SceneDriver(create());
         var loop = new FixedStepLoop(driver);
-        var result = new List<(int, RgbaImage)>();
+        var image = new RgbaImage(width, height);
         driver.Start(width, height);
         GLCheck.ThrowIfError("Initialize and Resize");
         try
@@ -36,7 +52,8 @@ public static class OffscreenHost
                 GLCheck.ThrowIfError($"rendering frame {frame}");
                 if (isWanted)
                 {
-                    result.Add((frame, context.ReadPixels(keepAlpha)));
+                    FrameCapture.ReadInto(image, keepAlpha);
+                    onFrame(frame, image);
                     next++;
                 }
             }
@@ -46,7 +63,6 @@ public static class OffscreenHost
             driver.Stop();
         }
         GLCheck.ThrowIfError("Shutdown");
-        return result;
     }
 
     public static RgbaImage RenderFrame(Func<Game> create, int frame, int width, int height, InputScript? script = null, bool keepAlpha = false, bool everyFrame = false) =>

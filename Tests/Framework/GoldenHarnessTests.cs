@@ -21,7 +21,7 @@ public class GoldenHarnessTests
         Assert.Multiple(() =>
         {
             Assert.That(failure.Message, Does.Contain("1600 of 120000 pixels differ"));
-            Assert.That(failure.Message, Does.Contain("render harness-self-test --out Tests/Goldens"));
+            Assert.That(failure.Message, Does.Contain("render harness-self-test --out Tests/Goldens --compression small"));
             foreach (var kind in new[] { "actual", "expected", "diff" })
                 Assert.That(File.Exists(Path.Combine(report, $"harness-self-test-frame-0.{kind}.png")), Is.True, kind);
             Assert.That(File.ReadAllText(Path.Combine(report, "index.html")), Does.Contain("harness-self-test-frame-0"));
@@ -34,6 +34,6 @@ public class GoldenHarnessTests
         var actual = TestRender.Frame("clear-window", 0, 8, 8);
         var failure = Assert.Throws<AssertionException>(() => GoldenComparer.AssertMatches("clear-window", 0, actual, "no/such/golden.png",
             failureRoot: Path.Combine(TestContext.CurrentContext.WorkDirectory, "harness-self-test")))!;
-        Assert.That(failure.Message, Does.Contain("dotnet run --project GameApplication -- render clear-window --out Tests/Goldens"));
+        Assert.That(failure.Message, Does.Contain("dotnet run --project GameApplication -- render clear-window --out Tests/Goldens --compression small"));
     }
 }

@@ -119,6 +119,58 @@ public class HostTests
         });
     }
 
+    /// <summary>A frame read straight into the image and flipped in place is the frame read into an array and
+    /// copied bottom row last, for an odd height (a middle row that stays) and an even one, with and without alpha.</summary>
+    [TestCase(5, 7), TestCase(6, 4), TestCase(1, 1)]
+    public void ReadIntoFlipsInPlaceAsACopyWould(int width, int height)
+    {
+        using var context = new OffscreenContext(width, height);
+        GL.Enable(EnableCap.ScissorTest);
+        for (int y = 0; y < height; y++)
+        {
+            GL.Scissor(0, y, width, 1);
+            GL.ClearColor(y / (float)height, 1 - y / (float)height, 0.5f, y % 2 == 0 ? 0.25f : 0.75f);
+            GL.Clear(ClearBufferMask.ColorBufferBit);
+        }
+        GL.Disable(EnableCap.ScissorTest);
+        GL.PixelStore(PixelStoreParameter.PackAlignment, 1);
+        var bottomUp = new byte[width * height * 4];
+        GL.ReadPixels(0, 0, width, height, PixelFormat.Rgba, PixelType.UnsignedByte, bottomUp);
+        var expected = RgbaImage.FromBottomUp(width, height, bottomUp);
+
+        var image = new RgbaImage(width, height);
+        FrameCapture.ReadInto(image, keepAlpha: true);
+        Assert.That(image.SameAs(expected), Is.True, "keeping alpha");
+        FrameCapture.ReadInto(image);
+        for (int i = 3; i < expected.Pixels.Length; i += 4) expected.Pixels[i] = 255;
+        Assert.That(image.SameAs(expected), Is.True, "opaque");
+    }
+
+    /// <summary>RenderEach hands over every wanted frame, in order, in one buffer (nothing per frame), with the
+    /// pixels Render's copies have.</summary>
+    [Test]
+    public void RenderEachStreamsTheFramesRenderKeeps()
+    {
+        var scene = GameApplication.SceneCatalog.Find("motion-blur");
+        int[] frames = [0, 2, 5];
+        var kept = OffscreenHost.Render(scene.Create, frames, 64, 48, scene.Script, scene.EveryFrame);
+        var seen = new List<int>();
+        var buffers = new HashSet<byte[]>(ReferenceEqualityComparer.Instance);
+        OffscreenHost.RenderEach(scene.Create, frames, 64, 48, (frame, image) =>
+        {
+            Assert.That(image.SameAs(kept[seen.Count].Image), Is.True, $"frame {frame}");
+            seen.Add(frame);
+            buffers.Add(image.Pixels);
+        }, scene.Script, scene.EveryFrame);
+        Assert.Multiple(() =>
+        {
+            Assert.That(seen, Is.EqualTo(frames));
+            Assert.That(buffers, Has.Count.EqualTo(1));
+            Assert.That(kept.Select(k => k.Image.Pixels).Distinct().Count(), Is.EqualTo(3), "Render's frames are copies of their own");
+            Assert.That(kept[0].Image.SameAs(kept[2].Image), Is.False, "the scene moves, so the frames tell each other apart");
+        });
+    }
+
     // Goldens already show that renders repeat across processes; this runs every scene twice in-process, to frame 3
     // whatever its goldens: at frame 0 "alone" and "after every frame" are the same single render and prove nothing
     // of state left behind. State a Render leaves shows from the second render on, and time or randomness from

@@ -11,7 +11,7 @@ namespace Tests.Support;
 /// </summary>
 public static class GoldenComparer
 {
-    public const string BlessCommand = "dotnet run --project GameApplication -- render {0} --out Tests/Goldens";
+    public const string BlessCommand = "dotnet run --project GameApplication -- render {0} --out Tests/Goldens --compression small";
 
     /// <summary>Tests/Goldens in the source tree this test assembly was built from.</summary>
     public static string GoldenRoot { get; } = typeof(GoldenComparer).Assembly
