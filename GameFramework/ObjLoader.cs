@@ -47,6 +47,12 @@ public static class ObjLoader
         "step", "curv", "curv2", "surf", "parm", "trim", "hole", "scrv", "sp", "end", "con",
     ];
 
+    /// <summary>The statements above, looked up by a span of the line without making a string of it.</summary>
+    static readonly HashSet<string>.AlternateLookup<ReadOnlySpan<char>> IgnoredLookup = Ignored.GetAlternateLookup<ReadOnlySpan<char>>();
+
+    /// <summary>What separates words: tabs, several spaces and a trailing '\r' of a CRLF file read on its own all count as blanks.</summary>
+    static readonly System.Buffers.SearchValues<char> Blanks = System.Buffers.SearchValues.Create(" \t\r\f\v\u00A0\uFEFF");
+
     /// <exception cref="FileNotFoundException">The file does not exist.</exception>
     /// <exception cref="IOException">The file cannot be opened.</exception>
     /// <exception cref="InvalidDataException">The file is not valid OBJ; the message names file and line.</exception>
@@ -56,8 +62,8 @@ public static class ObjLoader
         StreamReader reader;
         try
         {
-            // detectEncodingFromByteOrderMarks drops a UTF-8 (or UTF-16) byte-order mark.
-            reader = new StreamReader(path, Encoding.UTF8, detectEncodingFromByteOrderMarks: true);
+            // detectEncodingFromByteOrderMarks drops a UTF-8 (or UTF-16) byte-order mark; 64 KiB reads, not 1 KiB.
+            reader = new StreamReader(path, Encoding.UTF8, detectEncodingFromByteOrderMarks: true, bufferSize: 1 << 16);
         }
         catch (Exception e) when (e is FileNotFoundException or DirectoryNotFoundException)
         {
@@ -86,54 +92,101 @@ public static class ObjLoader
         // The book's loop skipped short lines with `continue` before reading the next one and so never
         // ended; here the lines come from one loop over the text, read in blocks, so that a line without
         // end (a binary file, /dev/zero) is an error after MaxLineLength characters, not all memory.
-        var block = new char[16_384];
-        var line = new System.Text.StringBuilder();
+        // Lines are parsed where they lie in the block (no string per line or per word); the unfinished
+        // line at the end of a block moves to the front before the next read, so the block has room for
+        // the longest line and a read of 64 Ki characters after it.
+        var block = new char[MaxLineLength + (1 << 16)];
+        int filled = 0;
         long read = 0;
         bool afterCarriageReturn = false;
-        for (int n; (n = reader.Read(block, 0, block.Length)) > 0;)
+        for (int n; (n = reader.Read(block, filled, block.Length - filled)) > 0;)
         {
             read += n;
             if (read > MaxFileLength) throw state.ErrorAtNextLine($"the file is longer than {MaxFileLength} characters");
-            int start = 0;
-            for (int i = 0; i < n; i++)
+            int end = filled + n, start = 0;
+            while (true)
             {
+                int i = block.AsSpan(start, end - start).IndexOfAny('\n', '\r');
+                if (i < 0) break;
+                i += start;
                 char c = block[i];
-                if (c != '\n' && c != '\r') continue;
-                bool secondHalfOfCrLf = afterCarriageReturn && c == '\n' && i == start && line.Length == 0;
+                bool secondHalfOfCrLf = afterCarriageReturn && c == '\n' && i == start;
                 afterCarriageReturn = c == '\r';
-                if (secondHalfOfCrLf) { start = i + 1; continue; }
-                Append(state, line, block.AsSpan(start, i - start));
-                state.LineNumber++;
-                state.ParseLine(line.ToString());
-                line.Clear();
+                if (!secondHalfOfCrLf)
+                {
+                    CheckLength(state, i - start);
+                    state.LineNumber++;
+                    state.ParseLine(block.AsSpan(start, i - start));
+                }
                 start = i + 1;
             }
-            if (start < n) afterCarriageReturn = false;
-            Append(state, line, block.AsSpan(start, n - start));
+            if (start < end) afterCarriageReturn = false;
+            CheckLength(state, end - start);
+            block.AsSpan(start, end - start).CopyTo(block);
+            filled = end - start;
         }
-        if (line.Length > 0)
+        if (filled > 0)
         {
             state.LineNumber++;
-            state.ParseLine(line.ToString());
+            state.ParseLine(block.AsSpan(0, filled));
         }
         return state.Finish();
     }
 
-    static void Append(ParseState state, System.Text.StringBuilder line, ReadOnlySpan<char> text)
+    static void CheckLength(ParseState state, int length)
     {
-        if (line.Length + text.Length > MaxLineLength)
+        if (length > MaxLineLength)
             throw state.ErrorAtNextLine($"the line is longer than {MaxLineLength} characters (is this an OBJ text file?)");
-        line.Append(text);
     }
 
     public static ObjMesh Parse(string text, string fileName) => Parse(new StringReader(text), fileName);
 
+    /// <summary>An array that grows by doubling, read back in place.</summary>
+    struct Growing<T>()
+    {
+        T[] items = new T[64];
+        public int Count { get; private set; }
+
+        public void Add(T item)
+        {
+            if (Count == items.Length) Array.Resize(ref items, items.Length * 2);
+            items[Count++] = item;
+        }
+
+        public void Clear() => Count = 0;
+
+        public readonly ReadOnlySpan<T> Items => items.AsSpan(0, Count);
+    }
+
+    /// <summary>Corner indices of the triangles, in blocks: appending never copies what is there, and the flattened
+    /// arrays are made once at the end at their exact size (allocation about 1.6x the file, not 15x).</summary>
+    sealed class Corners
+    {
+        const int BlockSize = 3 << 15; // whole corners in every block
+        readonly List<int[]> blocks = [];
+        int used = BlockSize;
+        public long Count { get; private set; }
+
+        public void Add(int index)
+        {
+            if (used == BlockSize) { blocks.Add(new int[BlockSize]); used = 0; }
+            blocks[^1][used++] = index;
+            Count++;
+        }
+
+        public IEnumerable<int[]> Blocks => blocks;
+        public int Length(int block) => block < blocks.Count - 1 ? BlockSize : used;
+    }
+
     sealed class ParseState(string fileName)
     {
         public int LineNumber;
-        readonly List<float> vertices = [], normals = [], texCoords = [];
-        readonly List<float> vertexData = [], normalData = [], uvData = [];
-        int faceCount;
+        Growing<float> vertices = new(), normals = new(), texCoords = new();
+        // Three per triangle corner: position, texture coordinate and normal index (-1 where the faces give none).
+        readonly Corners corners = new();
+        Growing<(int Start, int Length)> words = new();
+        Growing<(int V, int Vt, int Vn)> faceCorners = new();
+        int faceCount, triangleCount;
         bool? facesHaveNormals, facesHaveUvs;
         int formLine;
 
@@ -142,82 +195,108 @@ public static class ObjLoader
         /// <summary>An error in the line being read (not yet counted).</summary>
         public InvalidDataException ErrorAtNextLine(string message) => new($"{fileName}:{LineNumber + 1}: {message}");
 
-        public void ParseLine(string line)
+        public void ParseLine(ReadOnlySpan<char> line)
         {
             int hash = line.IndexOf('#');
             if (hash >= 0) line = line[..hash];
-            // Tabs, several spaces and a trailing '\r' of a CRLF file read on its own all count as blanks.
-            var words = line.Split([' ', '\t', '\r', '\f', '\v', '\u00A0', '\uFEFF'], StringSplitOptions.RemoveEmptyEntries);
-            if (words.Length == 0) return;
-            switch (words[0])
+            words.Clear();
+            for (int i = 0; ;)
             {
-                case "v": ReadFloats(words, 3, 7, "v x y z [w]", vertices, 3); break;
-                case "vn": ReadFloats(words, 3, 3, "vn x y z", normals, 3); break;
-                // A vt may have a third (w) component; the flattened data keeps u and v only.
-                case "vt": ReadFloats(words, 1, 3, "vt u [v [w]]", texCoords, 2); break;
-                case "f": ReadFace(words); break;
-                default:
-                    if (!Ignored.Contains(words[0]))
-                        throw Error($"'{Shorten(words[0])}' is not an OBJ statement (expected v, vt, vn, f, o, g, s, usemtl, mtllib or a comment)");
-                    break;
+                int start = line[i..].IndexOfAnyExcept(Blanks);
+                if (start < 0) break;
+                start += i;
+                int length = line[start..].IndexOfAny(Blanks);
+                if (length < 0) length = line.Length - start;
+                words.Add((start, length));
+                i = start + length;
             }
+            if (words.Count == 0) return;
+            var first = Word(line, 0);
+            if (first.SequenceEqual("v")) ReadFloats(line, 3, 7, "v x y z [w]", ref vertices, 3);
+            else if (first.SequenceEqual("vn")) ReadFloats(line, 3, 3, "vn x y z", ref normals, 3);
+            // A vt may have a third (w) component; the flattened data keeps u and v only.
+            else if (first.SequenceEqual("vt")) ReadFloats(line, 1, 3, "vt u [v [w]]", ref texCoords, 2);
+            else if (first.SequenceEqual("f")) ReadFace(line);
+            else if (!IgnoredLookup.Contains(first))
+                throw Error($"'{Shorten(first)}' is not an OBJ statement (expected v, vt, vn, f, o, g, s, usemtl, mtllib or a comment)");
         }
 
-        void ReadFloats(string[] words, int min, int max, string form, List<float> into, int keep)
+        ReadOnlySpan<char> Word(ReadOnlySpan<char> line, int index)
         {
-            int count = words.Length - 1;
+            var (start, length) = words.Items[index];
+            return line.Slice(start, length);
+        }
+
+        void ReadFloats(ReadOnlySpan<char> line, int min, int max, string form, ref Growing<float> into, int keep)
+        {
+            int count = words.Count - 1;
             if (into.Count / keep >= MaxElements)
-                throw Error($"more than {MaxElements} '{words[0]}' statements");
+                throw Error($"more than {MaxElements} '{Word(line, 0)}' statements");
             if (count < min || count > max)
-                throw Error($"'{words[0]}' needs {(min == max ? $"{min}" : $"{min} to {max}")} numbers ({form}), found {count}");
+                throw Error($"'{Word(line, 0)}' needs {(min == max ? $"{min}" : $"{min} to {max}")} numbers ({form}), found {count}");
             for (int i = 0; i < keep; i++)
-                into.Add(i < count ? ParseFloat(words[1 + i]) : 0f);
-            for (int i = keep; i < count; i++) ParseFloat(words[1 + i]); // checked, not kept
+                into.Add(i < count ? ParseFloat(Word(line, 1 + i)) : 0f);
+            for (int i = keep; i < count; i++) ParseFloat(Word(line, 1 + i)); // checked, not kept
         }
 
-        float ParseFloat(string word)
+        float ParseFloat(ReadOnlySpan<char> word)
         {
-            if (!float.TryParse(word, NumberStyles.Float, CultureInfo.InvariantCulture, out float value) || !float.IsFinite(value))
+            if (!Numbers.TryParseFloat(word, out float value) || !float.IsFinite(value))
                 throw Error($"'{Shorten(word)}' is not a number");
             return value;
         }
 
-        void ReadFace(string[] words)
+        void ReadFace(ReadOnlySpan<char> line)
         {
-            if (words.Length < 4) throw Error($"a face needs at least 3 vertices, found {words.Length - 1}");
-            var corners = new (int V, int Vt, int Vn)[words.Length - 1];
+            if (words.Count < 4) throw Error($"a face needs at least 3 vertices, found {words.Count - 1}");
+            faceCorners.Clear();
             bool? hasUv = null, hasNormal = null;
-            for (int i = 0; i < corners.Length; i++)
+            for (int i = 1; i < words.Count; i++)
             {
-                var parts = words[i + 1].Split('/');
-                if (parts.Length > 3 || parts[0].Length == 0)
-                    throw Error($"'{Shorten(words[i + 1])}' is not a face vertex (forms: v, v/vt, v/vt/vn, v//vn)");
-                int v = Resolve(parts[0], vertices.Count / 3, "vertex", "vertices");
-                int vt = parts.Length > 1 && parts[1].Length > 0 ? Resolve(parts[1], texCoords.Count / 2, "texture coordinate", "texture coordinates") : -1;
-                if (parts.Length > 2 && parts[2].Length == 0)
-                    throw Error($"'{Shorten(words[i + 1])}' ends in '/' without a normal index");
-                int vn = parts.Length > 2 ? Resolve(parts[2], normals.Count / 3, "normal", "normals") : -1;
+                var word = Word(line, i);
+                // word = v[/vt[/vn]]: at most two slashes, a position index always.
+                int slash1 = word.IndexOf('/');
+                var v = slash1 < 0 ? word : word[..slash1];
+                var rest = slash1 < 0 ? [] : word[(slash1 + 1)..];
+                int slash2 = slash1 < 0 ? -1 : rest.IndexOf('/');
+                var vtText = slash2 < 0 ? rest : rest[..slash2];
+                var vnText = slash2 < 0 ? [] : rest[(slash2 + 1)..];
+                if ((slash2 >= 0 && vnText.Contains('/')) || v.Length == 0)
+                    throw Error($"'{Shorten(word)}' is not a face vertex (forms: v, v/vt, v/vt/vn, v//vn)");
+                int vi = Resolve(v, vertices.Count / 3, "vertex", "vertices");
+                int vt = slash1 >= 0 && vtText.Length > 0 ? Resolve(vtText, texCoords.Count / 2, "texture coordinate", "texture coordinates") : -1;
+                if (slash2 >= 0 && vnText.Length == 0)
+                    throw Error($"'{Shorten(word)}' ends in '/' without a normal index");
+                int vn = slash2 >= 0 ? Resolve(vnText, normals.Count / 3, "normal", "normals") : -1;
                 if ((hasUv ??= vt >= 0) != vt >= 0 || (hasNormal ??= vn >= 0) != vn >= 0)
                     throw Error("the vertices of one face mix forms (all must be v, v/vt, v/vt/vn or v//vn alike)");
-                corners[i] = (v, vt, vn);
+                faceCorners.Add((vi, vt, vn));
             }
             // Flattened arrays must line up corner for corner, so every face has to give the same attributes.
             if (facesHaveNormals == null) { facesHaveNormals = hasNormal; facesHaveUvs = hasUv; formLine = LineNumber; }
             else if (facesHaveNormals != hasNormal || facesHaveUvs != hasUv)
                 throw Error($"this face {Describe(hasUv!.Value, hasNormal!.Value)} but the face on line {formLine} {Describe(facesHaveUvs!.Value, facesHaveNormals.Value)}");
 
-            if (vertexData.Count / 9 + corners.Length - 2 > MaxTriangles)
+            var face = faceCorners.Items;
+            if (triangleCount + face.Length - 2 > MaxTriangles)
                 throw Error($"more than {MaxTriangles} triangles");
             // A polygon becomes a fan of triangles around its first corner (right for convex polygons,
             // which is what exporters write).
-            for (int i = 1; i + 1 < corners.Length; i++)
-                foreach (var c in new[] { corners[0], corners[i], corners[i + 1] })
-                {
-                    for (int k = 0; k < 3; k++) vertexData.Add(vertices[c.V * 3 + k]);
-                    if (c.Vn >= 0) for (int k = 0; k < 3; k++) normalData.Add(normals[c.Vn * 3 + k]);
-                    if (c.Vt >= 0) for (int k = 0; k < 2; k++) uvData.Add(texCoords[c.Vt * 2 + k]);
-                }
+            for (int i = 1; i + 1 < face.Length; i++)
+            {
+                Add(face[0]);
+                Add(face[i]);
+                Add(face[i + 1]);
+            }
+            triangleCount += face.Length - 2;
             faceCount++;
+        }
+
+        void Add((int V, int Vt, int Vn) corner)
+        {
+            corners.Add(corner.V);
+            corners.Add(corner.Vt);
+            corners.Add(corner.Vn);
         }
 
         static string Describe(bool uv, bool normal) =>
@@ -230,9 +309,9 @@ public static class ObjLoader
             };
 
         /// <summary>OBJ indices are 1-based; negative ones count back from the last element read so far.</summary>
-        int Resolve(string word, int defined, string what, string plural)
+        int Resolve(ReadOnlySpan<char> word, int defined, string what, string plural)
         {
-            if (!int.TryParse(word, NumberStyles.AllowLeadingSign, CultureInfo.InvariantCulture, out int index))
+            if (!Numbers.TryParseInt(word, out int index))
                 throw Error($"'{Shorten(word)}' is not a {what} index");
             if (index == 0) throw Error($"{what} index 0: OBJ indices start at 1 (or are negative, counting back)");
             int resolved = index > 0 ? index - 1 : defined + index;
@@ -242,17 +321,119 @@ public static class ObjLoader
         }
 
         /// <summary>A word of the file as an error quotes it: printable (a NUL or an escape shows as \xNN) and short.</summary>
-        static string Shorten(string word) => MessageText.OneLine(word, 40);
+        static string Shorten(ReadOnlySpan<char> word) => MessageText.OneLine(word.ToString(), 40);
 
-        public ObjMesh Finish() => new()
+        /// <summary>Every triangle corner copied out of the indexed arrays into the three sequential ones.</summary>
+        public ObjMesh Finish()
         {
-            Positions = [.. vertexData],
-            Normals = [.. normalData],
-            TexCoords = [.. uvData],
-            VertexCount = vertices.Count / 3,
-            NormalCount = normals.Count / 3,
-            TexCoordCount = texCoords.Count / 2,
-            FaceCount = faceCount,
-        };
+            int cornerCount = triangleCount * 3;
+            var positions = new float[cornerCount * 3];
+            var normalData = facesHaveNormals == true ? new float[cornerCount * 3] : [];
+            var uvData = facesHaveUvs == true ? new float[cornerCount * 2] : [];
+            ReadOnlySpan<float> v = vertices.Items, vn = normals.Items, vt = texCoords.Items;
+            int p = 0, n = 0, t = 0, block = 0;
+            foreach (var indices in corners.Blocks)
+            {
+                var span = indices.AsSpan(0, corners.Length(block++));
+                for (int i = 0; i < span.Length; i += 3)
+                {
+                    v.Slice(span[i] * 3, 3).CopyTo(positions.AsSpan(p, 3));
+                    p += 3;
+                    if (span[i + 1] >= 0) { vt.Slice(span[i + 1] * 2, 2).CopyTo(uvData.AsSpan(t, 2)); t += 2; }
+                    if (span[i + 2] >= 0) { vn.Slice(span[i + 2] * 3, 3).CopyTo(normalData.AsSpan(n, 3)); n += 3; }
+                }
+            }
+            return new()
+            {
+                Positions = positions,
+                Normals = normalData,
+                TexCoords = uvData,
+                VertexCount = vertices.Count / 3,
+                NormalCount = normals.Count / 3,
+                TexCoordCount = texCoords.Count / 2,
+                FaceCount = faceCount,
+            };
+        }
+    }
+
+    /// <summary>
+    /// Numbers as <c>float.TryParse(NumberStyles.Float, invariant)</c> and <c>int.TryParse(AllowLeadingSign,
+    /// invariant)</c> read them, with a fast path for the plain forms exporters write (<c>-0.123456</c>, <c>12</c>).
+    /// The fast path takes a decimal only when its value is exact in one IEEE float operation (at most 2^24 as an
+    /// integer of its digits, times or divided by a power of ten up to 10^10, both exact floats), which IEEE rounds
+    /// correctly, as the runtime's parser does; everything else (more digits, other forms, words) goes to the runtime.
+    /// </summary>
+    static class Numbers
+    {
+        static readonly float[] PowersOfTen = [1e0f, 1e1f, 1e2f, 1e3f, 1e4f, 1e5f, 1e6f, 1e7f, 1e8f, 1e9f, 1e10f];
+
+        public static bool TryParseFloat(ReadOnlySpan<char> s, out float value)
+        {
+            if (TryFast(s, out value)) return true;
+            return float.TryParse(s, NumberStyles.Float, CultureInfo.InvariantCulture, out value);
+        }
+
+        static bool TryFast(ReadOnlySpan<char> s, out float value)
+        {
+            value = 0;
+            int i = 0;
+            bool negative = false;
+            if (i < s.Length && (s[i] == '-' || s[i] == '+')) negative = s[i++] == '-';
+            uint mantissa = 0;
+            int exponent = 0;
+            bool anyDigit = false;
+            for (; i < s.Length && char.IsAsciiDigit(s[i]); i++)
+            {
+                anyDigit = true;
+                mantissa = mantissa * 10 + (uint)(s[i] - '0');
+                if (mantissa > 1 << 24) return false;
+            }
+            if (i < s.Length && s[i] == '.')
+                for (i++; i < s.Length && char.IsAsciiDigit(s[i]); i++)
+                {
+                    anyDigit = true;
+                    mantissa = mantissa * 10 + (uint)(s[i] - '0');
+                    exponent--;
+                    if (mantissa > 1 << 24) return false;
+                }
+            if (!anyDigit) return false;
+            if (i < s.Length && (s[i] == 'e' || s[i] == 'E'))
+            {
+                i++;
+                bool negativeExponent = false;
+                if (i < s.Length && (s[i] == '-' || s[i] == '+')) negativeExponent = s[i++] == '-';
+                int digits = 0, e = 0;
+                for (; i < s.Length && char.IsAsciiDigit(s[i]); i++, digits++)
+                {
+                    if (digits == 3) return false;
+                    e = e * 10 + (s[i] - '0');
+                }
+                if (digits == 0) return false;
+                exponent += negativeExponent ? -e : e;
+            }
+            if (i != s.Length || exponent < -10 || exponent > 10) return false;
+            float magnitude = exponent < 0 ? mantissa / PowersOfTen[-exponent] : mantissa * PowersOfTen[exponent];
+            value = negative ? -magnitude : magnitude;
+            return true;
+        }
+
+        public static bool TryParseInt(ReadOnlySpan<char> s, out int value)
+        {
+            int i = 0;
+            bool negative = false;
+            if (s.Length > 0 && (s[0] == '-' || s[0] == '+')) { negative = s[0] == '-'; i = 1; }
+            // Up to nine digits cannot overflow; longer numbers and anything unusual go to the runtime.
+            if (s.Length > i && s.Length - i <= 9)
+            {
+                int result = 0;
+                for (; i < s.Length && char.IsAsciiDigit(s[i]); i++) result = result * 10 + (s[i] - '0');
+                if (i == s.Length)
+                {
+                    value = negative ? -result : result;
+                    return true;
+                }
+            }
+            return int.TryParse(s, NumberStyles.AllowLeadingSign, CultureInfo.InvariantCulture, out value);
+        }
     }
 }

@@ -133,4 +133,41 @@ public class ObjLoaderTests
         var e = Assert.Throws<InvalidDataException>(() => ObjLoader.Load(path))!;
         Assert.That(e.Message, Does.Contain(":1: "));
     }
+
+    /// <summary>The loader reads numbers through a fast path for plain decimals; every number must come out as the
+    /// runtime's own parser reads it, bit for bit: seeded random values in the forms exporters write (6 to 9
+    /// decimals, exponents, signs, leading zeros, integers) and the forms only the runtime takes.</summary>
+    [Test]
+    public void Numbers_read_exactly_as_the_runtime_parses_them()
+    {
+        var random = new Random(6);
+        var words = new List<string> { "0", "-0", "+0", "-0.0", "1.", ".5", "+.5", "-.5", "16777216", "16777217", "0.1", "1e10", "1e-10", "1e11",
+            "1E5", "2.5e+3", "7e-45", "3.4028235e38", "1e-46", "0.000000001", "123456789012", "00000.5000000", "-16777216e-10", "1.17549435e-38" };
+        for (int i = 0; i < 3000; i++)
+        {
+            double magnitude = Math.Pow(10, random.Next(-12, 12)) * random.NextDouble();
+            string format = (i % 6) switch { 0 => "F6", 1 => "F9", 2 => "E7", 3 => "R", 4 => "F0", _ => "G5" };
+            string word = (random.Next(2) == 0 ? -magnitude : magnitude).ToString(format, System.Globalization.CultureInfo.InvariantCulture);
+            words.Add(i % 7 == 0 ? word.Replace("E", "e", StringComparison.Ordinal) : word);
+        }
+        var text = new StringBuilder();
+        foreach (var word in words) text.Append("v ").Append(word).Append(" 0 0\n");
+        // One degenerate face per vertex, so that corner 3k is vertex k.
+        var read = ObjLoader.Parse(text + string.Concat(Enumerable.Range(1, words.Count).Select(k => $"f {k} {k} {k}\n")), "numbers.obj");
+        Assert.That(read.VertexCount, Is.EqualTo(words.Count));
+        for (int k = 0; k < words.Count; k++)
+        {
+            float expected = float.Parse(words[k], System.Globalization.NumberStyles.Float, System.Globalization.CultureInfo.InvariantCulture);
+            Assert.That(BitConverter.SingleToInt32Bits(read.Positions[k * 9]), Is.EqualTo(BitConverter.SingleToInt32Bits(expected)), words[k]);
+        }
+        Assert.Multiple(() =>
+        {
+            Assert.That(Assert.Throws<InvalidDataException>(() => ObjLoader.Parse("v 1e39 0 0\n", "t.obj"))!.Message, Does.Contain("'1e39' is not a number"));
+            Assert.That(Assert.Throws<InvalidDataException>(() => ObjLoader.Parse("v 1e 0 0\n", "t.obj"))!.Message, Does.Contain("'1e' is not a number"));
+            Assert.That(Assert.Throws<InvalidDataException>(() => ObjLoader.Parse("v - 0 0\n", "t.obj"))!.Message, Does.Contain("'-' is not a number"));
+            Assert.That(Assert.Throws<InvalidDataException>(() => ObjLoader.Parse(Square + "f 1 2 99999999999\n", "t.obj"))!.Message, Does.Contain("'99999999999' is not a vertex index"));
+            Assert.That(ObjLoader.Parse(Square + "f +1 2 -1\n", "t.obj").Positions[6..9], Is.EqualTo(new float[] { 0, 1, 0 }));
+        });
+    }
 }
+
