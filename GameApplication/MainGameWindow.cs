@@ -123,6 +123,9 @@ public sealed class MainGameWindow : GameWindow
         if (string.IsNullOrEmpty(Environment.GetEnvironmentVariable("DISPLAY")))
             throw new EnvironmentError("no X display: DISPLAY is not set (on a headless machine use `xvfb-run -a`, from `sudo apt-get install xvfb xauth`; or render offscreen with `render`)");
         GameFramework.Native.OpenTKNative.Install();
+        // OpenTK 2.0 takes its SDL2 backend when libSDL2 is installed, and SDL2's window ignores the mode's
+        // accumulation buffer (motion blur's GL.Accum was an InvalidOperation); the native X11/GLX one asks for it.
+        OpenTK.Toolkit.Init(new OpenTK.ToolkitOptions { Backend = OpenTK.PlatformBackend.PreferNative });
         try
         {
             int index = SceneCatalog.IndexOf(scene);

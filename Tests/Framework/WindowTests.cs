@@ -32,6 +32,29 @@ public class WindowTests
         GoldenComparer.AssertMatches($"window-vs-offscreen-{sceneId}", frames, window, WriteTemp(sceneId, frames, offscreen));
     }
 
+    /// <summary>
+    /// The accumulation buffer in the window: OpenTK 2.0 takes its SDL2 backend when libSDL2 is installed, and SDL2's
+    /// window ignores the mode's accumulation bits, so motion blur's GL.Accum was an InvalidOperation. On the native
+    /// X11 backend the GLX visual has a 16-bit accumulation buffer: the frame renders without a GL error and is
+    /// blurred (it differs from the same frame drawn once). It is not yet equal to the offscreen frame: the smear is
+    /// up to 23 levels brighter in the window (docs/benchmarks.md, "The motion-blur window frame").
+    /// </summary>
+    [TestCase(1), TestCase(20)]
+    public void MotionBlurRendersWithTheAccumulationBufferInTheWindow(int frames)
+    {
+        if (string.IsNullOrEmpty(Environment.GetEnvironmentVariable("DISPLAY")))
+            Assert.Ignore("no X display (DISPLAY is not set): the window test runs under Xvfb, as .ci/run does");
+        string shot = Path.Combine(TestContext.CurrentContext.WorkDirectory, $"window-motion-blur-{frames}.png");
+        var result = Cli.Run("window", "motion-blur", "--frames", frames.ToString(CultureInfo.InvariantCulture), "--screenshot", shot);
+        Assert.That(result.ExitCode, Is.Zero, result.Stderr);
+        var window = Png.Read(shot);
+        var sharp = TestRender.Frame("motion-blur-none", frames, 800, 600);
+        var offscreenBlur = TestRender.Frame("motion-blur", frames, 800, 600);
+        var fromSharp = ImageDiff.Compare(sharp, window);
+        Assert.That(fromSharp.DifferingPixels, Is.GreaterThan(ImageDiff.Compare(sharp, offscreenBlur).DifferingPixels / 2),
+            "the window's frame is blurred like the offscreen one, not the sharp ball");
+    }
+
     static string WriteTemp(string sceneId, int frame, RgbaImage image)
     {
         string path = Path.Combine(TestContext.CurrentContext.WorkDirectory, $"offscreen-{sceneId}-{frame}.png");
