@@ -40,6 +40,26 @@ public class CliTests
         Assert.That(image.SameAs(TestRender.Frame("primitives-sample", 0, 160, 120)), Is.True, "the CLI renders what the host renders");
     }
 
+    /// <summary>`render` writes fast PNGs unless asked for small ones (goldens); the pixels are the same.</summary>
+    [Test]
+    public void RenderCompressionChangesTheBytesNotThePixels()
+    {
+        string outDir = Path.Combine(TestContext.CurrentContext.WorkDirectory, "cli-render-compression");
+        string Render(string compression)
+        {
+            var result = Cli.RunInProcess("render", "lighting-scene", "--frame", "0", "--out", Path.Combine(outDir, compression), "--compression", compression);
+            Assert.That(result.ExitCode, Is.Zero, result.Stderr);
+            return Path.Combine(outDir, compression, "lighting-scene", "frame-0.png");
+        }
+        string fast = Render("fast"), small = Render("small");
+        Assert.Multiple(() =>
+        {
+            Assert.That(new FileInfo(small).Length, Is.LessThan(new FileInfo(fast).Length));
+            Assert.That(Png.Read(small).SameAs(Png.Read(fast)), Is.True);
+            Assert.That(Cli.RunInProcess("render", "lighting-scene", "--compression", "tiny").ExitCode, Is.EqualTo(2), "an unknown level is a usage error");
+        });
+    }
+
     [Test]
     public void UnknownSceneIsAUserError() => AssertUserFacingError(Cli.RunInProcess("render", "no-such-scene"), 2, "no-such-scene");
 

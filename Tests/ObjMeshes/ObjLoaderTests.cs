@@ -169,5 +169,47 @@ public class ObjLoaderTests
             Assert.That(ObjLoader.Parse(Square + "f +1 2 -1\n", "t.obj").Positions[6..9], Is.EqualTo(new float[] { 0, 1, 0 }));
         });
     }
+
+    /// <summary>Loading allocates about the flattened arrays and the indexed ones, not a string per line and word:
+    /// at most twice the file's size for a 200,000-triangle sphere with v/vt/vn faces (about 20 MB of text; it was
+    /// fifteen times the file before).</summary>
+    [Test]
+    public void Loading_allocates_at_most_twice_the_file()
+    {
+        string path = Path.Combine(TestContext.CurrentContext.WorkDirectory, $"sphere-{Environment.ProcessId}.obj");
+        const int rings = 200, segments = 500;
+        using (var writer = new StreamWriter(path))
+        {
+            var invariant = System.Globalization.CultureInfo.InvariantCulture;
+            for (int r = 0; r <= rings; r++)
+                for (int s = 0; s <= segments; s++)
+                {
+                    double theta = Math.PI * r / rings, phi = 2 * Math.PI * s / segments;
+                    writer.Write(string.Create(invariant, $"v {Math.Sin(theta) * Math.Cos(phi):F6} {Math.Cos(theta):F6} {Math.Sin(theta) * Math.Sin(phi):F6}\n"));
+                    writer.Write(string.Create(invariant, $"vt {s / (double)segments:F6} {r / (double)rings:F6}\n"));
+                    writer.Write(string.Create(invariant, $"vn {Math.Sin(theta) * Math.Cos(phi):F6} {Math.Cos(theta):F6} {Math.Sin(theta) * Math.Sin(phi):F6}\n"));
+                }
+            for (int r = 0; r < rings; r++)
+                for (int s = 0; s < segments; s++)
+                {
+                    int a = r * (segments + 1) + s + 1, b = a + segments + 1;
+                    writer.Write(string.Create(invariant, $"f {a}/{a}/{a} {b}/{b}/{b} {a + 1}/{a + 1}/{a + 1}\nf {a + 1}/{a + 1}/{a + 1} {b}/{b}/{b} {b + 1}/{b + 1}/{b + 1}\n"));
+                }
+        }
+        try
+        {
+            long size = new FileInfo(path).Length;
+            ObjLoader.Load(path); // once for the JIT and the runtime's own first allocations
+            long before = GC.GetAllocatedBytesForCurrentThread();
+            var mesh = ObjLoader.Load(path);
+            long allocated = GC.GetAllocatedBytesForCurrentThread() - before;
+            Assert.That(mesh.TriangleCount, Is.EqualTo(2 * rings * segments));
+            Assert.That(allocated, Is.LessThan(2 * size), $"{allocated:N0} bytes allocated for a file of {size:N0} bytes");
+        }
+        finally
+        {
+            File.Delete(path);
+        }
+    }
 }
 

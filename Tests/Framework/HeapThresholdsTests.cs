@@ -1,0 +1,21 @@
+using GameApplication.Cli;
+
+namespace Tests.Framework;
+
+/// <summary>The rendering commands keep glibc's heap (docs/benchmarks.md, "A stable full frame").</summary>
+public class HeapThresholdsTests
+{
+    [Test]
+    public void GlibcTakesBothThresholds()
+    {
+        if (!OperatingSystem.IsLinux()) Assert.Ignore("glibc's mallopt: Linux only (elsewhere KeepHeap does nothing)");
+        Assert.That(HeapThresholds.KeepHeap(), Is.True, "mallopt refused M_TRIM_THRESHOLD or M_MMAP_THRESHOLD (32 MiB is glibc's most on 64-bit)");
+    }
+
+    [Test]
+    public void EveryRenderingCommandIsACommand()
+    {
+        foreach (var name in HeapThresholds.RenderingCommands)
+            Assert.That(GameApplication.Program.Run([name, "--help"], TextWriter.Null, TextWriter.Null), Is.Zero, name);
+    }
+}
