@@ -1,6 +1,7 @@
 using System.Diagnostics;
 using System.Globalization;
 using GameFramework.Imaging;
+using GameHosting.Imaging;
 using SixLabors.ImageSharp;
 using SixLabors.ImageSharp.Formats.Png;
 using SixLabors.ImageSharp.PixelFormats;

@@ -1,7 +1,9 @@
 using System.CommandLine;
 using GameFramework;
-using GameFramework.Hosting;
+using GameHosting;
 using GameFramework.Imaging;
+using GameHosting.Native;
+using GameHosting.Imaging;
 
 namespace GameApplication.Cli;
 
@@ -45,7 +47,7 @@ public static class RenderCommand
             OffscreenHost.RenderEach(scene.Create, wanted, size.Width, size.Height, (frame, image) =>
             {
                 var path = Path.Combine(outDir, scene.Id, $"frame-{frame}.png");
-                Png.Write(path, image, compression);
+                PngWriter.Write(path, image, compression);
                 progress.Step(path);
             }, scene.Script, scene.EveryFrame);
         }

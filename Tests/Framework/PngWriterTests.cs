@@ -1,4 +1,5 @@
 using GameFramework.Imaging;
+using GameHosting.Imaging;
 using Tests.Support;
 
 namespace Tests.Framework;
@@ -56,7 +57,7 @@ public class PngWriterTests
             var image = new RgbaImage(w, h);
             random.NextBytes(image.Pixels);
             if (w * h > 1) image.Pixels[3] = 254; // at least one pixel that is not opaque
-            Assert.That(Png.Decode(Png.Encode(image), "random.png").SameAs(image), Is.True, $"{w}x{h} RGBA");
+            Assert.That(Png.Decode(PngWriter.Encode(image), "random.png").SameAs(image), Is.True, $"{w}x{h} RGBA");
             var rgb = PngWriter.Encode(image, 6, PngWriter.Filter.Adaptive, rgb: true);
             for (int i = 3; i < image.Pixels.Length; i += 4) image.Pixels[i] = 255;
             Assert.That(Png.Decode(rgb, "random.png").SameAs(image), Is.True, $"{w}x{h} RGB");
@@ -85,7 +86,7 @@ public class PngWriterTests
         for (int i = 0; i < goldens.Length; i += 10)
         {
             var golden = Png.Read(goldens[i]);
-            Assert.That(Png.Decode(Png.Encode(golden, compression), goldens[i]).SameAs(golden), Is.True, goldens[i]);
+            Assert.That(Png.Decode(PngWriter.Encode(golden, compression), goldens[i]).SameAs(golden), Is.True, goldens[i]);
         }
     }
 }
