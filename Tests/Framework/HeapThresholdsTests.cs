@@ -9,7 +9,7 @@ public class HeapThresholdsTests
     public void GlibcTakesBothThresholds()
     {
         if (!OperatingSystem.IsLinux()) Assert.Ignore("glibc's mallopt: Linux only (elsewhere KeepHeap does nothing)");
-        Assert.That(HeapThresholds.KeepHeap(), Is.True, "mallopt refused M_TRIM_THRESHOLD or M_MMAP_THRESHOLD (32 MiB is glibc's most on 64-bit)");
+        Assert.That(HeapThresholds.KeepHeap(), Is.True, "mallopt refused M_TRIM_THRESHOLD, M_MMAP_THRESHOLD (32 MiB is glibc's most on 64-bit) or M_ARENA_MAX");
     }
 
     [Test]
