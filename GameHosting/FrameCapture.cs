@@ -29,9 +29,20 @@ public static class FrameCapture
     {
         int width = image.Width, height = image.Height;
         GL.Finish();
+        // The pack state is the scene's to set (a student's may leave rows of another length, skipped rows or a pack
+        // buffer bound, and ReadPixels would write elsewhere or nowhere): ours for the read, the scene's again after.
+        GL.PushClientAttrib(ClientAttribMask.ClientPixelStoreBit);
+        GL.GetInteger(GetPName.PixelPackBufferBinding, out int packBuffer);
+        GL.BindBuffer(BufferTarget.PixelPackBuffer, 0);
         GL.PixelStore(PixelStoreParameter.PackAlignment, 1);
+        GL.PixelStore(PixelStoreParameter.PackRowLength, 0);
+        GL.PixelStore(PixelStoreParameter.PackSkipRows, 0);
+        GL.PixelStore(PixelStoreParameter.PackSkipPixels, 0);
+        GL.PixelStore(PixelStoreParameter.PackSwapBytes, 0);
         fixed (byte* pixels = image.Pixels)
             GL.ReadPixels(0, 0, width, height, PixelFormat.Rgba, PixelType.UnsignedByte, (IntPtr)pixels);
+        GL.BindBuffer(BufferTarget.PixelPackBuffer, packBuffer);
+        GL.PopClientAttrib();
         int stride = width * 4;
         Span<byte> spare = stride <= 16384 ? stackalloc byte[stride] : new byte[stride];
         for (int top = 0, bottom = height - 1; top < bottom; top++, bottom--)

@@ -54,6 +54,75 @@ public class PrimitiveSceneTests
         Assert.That(scene.Found, Is.EqualTo(new[] { ErrorCode.InvalidValue, ErrorCode.InvalidOperation }));
     }
 
+    /// <summary>Smoothing without blending draws the fan in two colours; blended, its edges are partly covered pixels
+    /// between CadetBlue and white.</summary>
+    [Test]
+    public void ErrorsAndHintsFanHasSoftEdges()
+    {
+        var image = TestRender.Frame("errors-and-hints", 0);
+        int white = 0, between = 0;
+        for (int y = 0; y < image.Height; y++)
+            for (int x = 0; x < image.Width; x++)
+            {
+                var (r, _, _, _) = image[x, y];
+                if (r >= 250) white++;
+                else if (r > Bg.R + 20) between++;
+            }
+        Assert.That(between, Is.GreaterThan(white / 2), $"{between} partly covered edge pixels beside {white} white ones: is the fan blended?");
+    }
+
+    /// <summary>Averaged over eight jittered pictures the right triangle's edge pixels are partly covered; the left
+    /// one, drawn once, has none (every pixel is white or the sky).</summary>
+    [Test]
+    public void AccumulatedTriangleHasSoftEdgesTheSingleOneHasNone()
+    {
+        var image = TestRender.Frame("polygon-smooth-accum", 0);
+        int left = 0, right = 0;
+        for (int y = 0; y < image.Height; y++)
+            for (int x = 0; x < image.Width; x++)
+            {
+                var (r, _, _, _) = image[x, y];
+                if (r <= Bg.R + 16 || r >= 255 - 16) continue;
+                if (x < image.Width / 2) left++; else right++;
+            }
+        Assert.That(left, Is.Zero, "the triangle drawn once");
+        Assert.That(right, Is.GreaterThan(300), "partly covered edge pixels of the accumulated triangle");
+    }
+
+    /// <summary>The Point-mode square of polygon-modes-back shows its four corners as points of PointSize 6.</summary>
+    [Test]
+    public void BackPointModeCornersAreLargePoints()
+    {
+        var image = TestRender.Frame("polygon-modes-back", 0, TestRender.GoldenWidth, TestRender.GoldenHeight);
+        foreach (var (cx, cy) in new[] { (-0.55f, -0.15f), (-0.25f, -0.15f), (-0.55f, 0.15f), (-0.25f, 0.15f) })
+        {
+            var (px, py) = TestRender.NdcToPixel(cx, cy, TestRender.GoldenWidth, TestRender.GoldenHeight);
+            int lit = 0;
+            for (int dy = -5; dy <= 5; dy++)
+                for (int dx = -5; dx <= 5; dx++)
+                    if (image[px + dx, py + dy].R == 255) lit++;
+            Assert.That(lit, Is.InRange(25, 49), $"corner ({cx}, {cy}) near pixel ({px}, {py}): {lit} white pixels, a 6-px point has 36");
+        }
+    }
+
+    /// <summary>What point-sizes' Teaches says: sizes 0.5..7.5 draw squares of 1, 1, 2, 3, 4, 5, 6 and 7 pixels.</summary>
+    [Test]
+    public void PointSizesDrawTheWidthsTheSceneNames()
+    {
+        var image = TestRender.Frame("point-sizes", 0, TestRender.GoldenWidth, TestRender.GoldenHeight);
+        var widths = new List<int>();
+        for (int x = 0; x < image.Width; x++)
+        {
+            int tallest = 0; // a point's width is its height: the longest white column run near the row y = 0
+            for (int y = 280; y < 320; y++)
+                if (image[x, y].R == 255) tallest++;
+            if (tallest == 0) continue;
+            if (x == 0 || Enumerable.Range(280, 40).All(y => image[x - 1, y].R != 255)) widths.Add(0);
+            widths[^1]++;
+        }
+        Assert.That(widths, Is.EqualTo(new[] { 1, 1, 2, 3, 4, 5, 6, 7 }));
+    }
+
     [Test]
     public void TwoPointsShowTwoWhitePixels()
     {
