@@ -18,9 +18,12 @@ public static class Program
         CultureInfo.DefaultThreadCurrentCulture = CultureInfo.DefaultThreadCurrentUICulture = CultureInfo.InvariantCulture;
         CultureInfo.CurrentCulture = CultureInfo.CurrentUICulture = CultureInfo.InvariantCulture;
         Interrupt.Install();
-        if (args.Length == 0 || HeapThresholds.RenderingCommands.Contains(args[0])) HeapThresholds.KeepHeap();
+        if (args.Length == 0 || RenderingCommands.Contains(args[0])) GameHosting.Native.HeapThresholds.KeepHeap();
         return Run(args, Console.Out, Console.Error);
     }
+
+    /// <summary>The commands that render, which keep glibc's heap: the window (also with no command) and the offscreen ones.</summary>
+    public static readonly string[] RenderingCommands = ["window", "render", "check", "gallery", "view", "bench", "info"];
 
     /// <summary>Parses and runs one command line; the library's exceptions become one line on <paramref name="stderr"/> and an exit code.</summary>
     public static int Run(string[] args, TextWriter stdout, TextWriter stderr)

@@ -26,6 +26,7 @@ public static class Worker
 
     public static int Main(string[] args)
     {
+        GameHosting.Native.HeapThresholds.KeepHeap(); // it renders: docs/benchmarks.md, "A stable full frame"
         string? channelHandle = null, assemblyPath = null;
         for (int i = 0; i + 1 < args.Length; i += 2)
             switch (args[i])

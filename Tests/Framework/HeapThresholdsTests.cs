@@ -1,4 +1,4 @@
-using GameApplication.Cli;
+using GameHosting.Native;
 
 namespace Tests.Framework;
 
@@ -15,7 +15,7 @@ public class HeapThresholdsTests
     [Test]
     public void EveryRenderingCommandIsACommand()
     {
-        foreach (var name in HeapThresholds.RenderingCommands)
+        foreach (var name in GameApplication.Program.RenderingCommands)
             Assert.That(GameApplication.Program.Run([name, "--help"], TextWriter.Null, TextWriter.Null), Is.Zero, name);
     }
 }

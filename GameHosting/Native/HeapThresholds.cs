@@ -1,6 +1,6 @@
 using System.Runtime.InteropServices;
 
-namespace GameApplication.Cli;
+namespace GameHosting.Native;
 
 /// <summary>
 /// glibc's malloc tuned for a renderer: Mesa (llvmpipe) allocates and frees megabytes every frame (scene bins,
@@ -9,7 +9,8 @@ namespace GameApplication.Cli;
 /// and unmapped one by one (<c>M_MMAP_THRESHOLD</c>), so every frame pays for <c>brk</c>/<c>munmap</c> calls, page
 /// faults and the kernel's zeroing of the pages it hands back: `bench` saw 4,803 <c>brk</c> calls in 3 s and full
 /// frames whose rate depended on what ran before them. With the heap kept, a frame reuses the memory of the last
-/// one (docs/benchmarks.md, "A stable full frame"). Freed memory then stays with the arena of the thread that
+/// one (docs/benchmarks.md, "A stable full frame"). Called at start-up by the application's rendering commands
+/// and by the grading worker. Freed memory then stays with the arena of the thread that
 /// freed it, so the arenas are kept to two. Only on Linux with glibc; elsewhere this does nothing.
 /// </summary>
 public static unsafe class HeapThresholds
@@ -24,9 +25,6 @@ public static unsafe class HeapThresholds
     /// <summary>At most two malloc arenas (glibc's default is eight per core): a heap that is kept, kept once per
     /// thread, made `check --all --reference` (an exercise per thread) peak at 842 MB instead of 600 MB.</summary>
     public const int ArenaMax = 2;
-
-    /// <summary>The commands that render: the window (also with no command), offscreen renders and the grader's processes.</summary>
-    public static readonly string[] RenderingCommands = ["window", "render", "check", Grading.CheckWorker.CommandName, "gallery", "view", "bench", "info"];
 
     /// <summary>Sets both thresholds; true when this is glibc and it took them.</summary>
     public static bool KeepHeap()
