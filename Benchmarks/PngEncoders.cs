@@ -41,14 +41,19 @@ public static class PngEncoders
         new("PngWriter, ZLibStream 6, adaptive, RGBA", image => PngWriter.Encode(image, 6, PngWriter.Filter.Adaptive, rgb: false)),
     ];
 
-    static unsafe byte[] Skia(RgbaImage image, int level)
+    static byte[] Skia(RgbaImage image, int level)
     {
         var info = new SKImageInfo(image.Width, image.Height, SKColorType.Rgba8888, SKAlphaType.Unpremul);
-        fixed (byte* pixels = image.Pixels)
+        var pinned = System.Runtime.InteropServices.GCHandle.Alloc(image.Pixels, System.Runtime.InteropServices.GCHandleType.Pinned);
+        try
         {
-            using var pixmap = new SKPixmap(info, (IntPtr)pixels, image.Width * 4);
+            using var pixmap = new SKPixmap(info, pinned.AddrOfPinnedObject(), image.Width * 4);
             using var data = pixmap.Encode(new SKPngEncoderOptions(SKPngEncoderFilterFlags.AllFilters, level));
             return (data ?? throw new InvalidOperationException("SkiaSharp could not encode")).ToArray();
+        }
+        finally
+        {
+            pinned.Free();
         }
     }
 
