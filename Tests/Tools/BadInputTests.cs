@@ -301,12 +301,16 @@ public class BadInputTests
         catch (IOException) { return false; }
     }
 
+    /// <summary>How long after the student's worker appears the signal comes: a check of one exercise can end within half a
+    /// second of that (its PNGs take milliseconds), and a signal after the end tests nothing.</summary>
+    static readonly TimeSpan WhileTheWorkerWorks = TimeSpan.FromSeconds(0.1);
+
     [Test]
     public void CtrlCToTheWholeProcessGroupStopsACheckWithNoFailLine()
     {
         // The student's process gets the signal too, and dies of it: that is not the student's FAIL.
         string assembly = StudentAssemblies.Build("Mixed", StudentAssemblies.MixedSource);
-        var ((code, stderr, _, _), stdout) = Interrupt(null, pid => Children(pid).Any(Worker), TimeSpan.FromSeconds(0.5), group: true,
+        var ((code, stderr, _, _), stdout) = Interrupt(null, pid => Children(pid).Any(Worker), WhileTheWorkerWorks, group: true,
             "check", "rotate", "--assembly", assembly, "--out", Work("bad-input-interrupted-group"), "--no-sandbox");
         Assert.Multiple(() =>
         {
@@ -320,7 +324,7 @@ public class BadInputTests
     public void CtrlCStopsACheckAndTheStudentsProcessWithIt()
     {
         string assembly = StudentAssemblies.Build("Mixed", StudentAssemblies.MixedSource);
-        var (code, stderr, _, children) = Interrupt(null, pid => Children(pid).Any(Worker), TimeSpan.FromSeconds(0.5), "check", "rotate", "--assembly", assembly, "--out", Work("bad-input-interrupted-check"));
+        var (code, stderr, _, children) = Interrupt(null, pid => Children(pid).Any(Worker), WhileTheWorkerWorks, "check", "rotate", "--assembly", assembly, "--out", Work("bad-input-interrupted-check"));
         Assert.Multiple(() =>
         {
             Assert.That(code, Is.EqualTo(CtrlC.ExitCode), stderr);
