@@ -2,6 +2,7 @@ using System.CommandLine;
 using System.Reflection;
 using GameApplication.Grading;
 using GameFramework;
+using GameApplication.Reports;
 
 namespace GameApplication.Cli;
 
@@ -33,14 +34,33 @@ public static class CheckCommand
         var memory = OptionValues.Int("--memory", "Megabytes of managed heap a student's process may use (the whole process: twice that)",
             IsolationLimits.MinMemoryMegabytes, IsolationLimits.MaxMemoryMegabytes, IsolationLimits.DefaultMemoryMegabytes);
         var isolation = new Option<Isolation>("--isolation") { Hidden = true, DefaultValueFactory = _ => DefaultIsolation };
-        var classDir = new Option<string?>("--class") { Description = "A class: DIR holds one folder (with the student's .dll) or one .dll per student; checks everyone and writes a roster page and roster.csv into --out, each student's report in --out/<student>/." };
+        var classDir = new Option<string?>("--class") { Description = "A class: DIR holds one folder (with the student's .dll) or one .dll per student; checks everyone and writes a roster page, roster.csv and junit.xml into --out, each student's report in --out/<student>/." };
+        var merge = new Option<string?>("--merge") { Description = "Build the class roster from the result.json files under DIR (one per student, e.g. the artifacts of the students' CI) without rendering; writes index.html, roster.csv and junit.xml into --out." };
+        var student = new Option<string?>("--student") { Description = "The student's name, the report's title and the result's (default: the assembly's name)." };
+        var gradescope = new Option<string?>("--gradescope") { Description = "Also write Gradescope's results.json to FILE (e.g. /autograder/results/results.json)." };
+        var junit = new Option<string?>("--junit") { Description = "Also write the result as JUnit XML to FILE." };
         var command = new Command("check", "Check exercises: render the student's scene offscreen, in a process of its own, at the reference's golden frames and compare.")
-            { ids, all, assembly, reference, outDir, timeout, memory, isolation, classDir };
-        command.SetAction(r => r.GetValue(classDir) is { } students
-            ? ClassRoster.Run(students, r.GetValue(ids) ?? [], r.GetValue(all), r.GetValue(assembly), r.GetValue(reference), r.GetValue(outDir)!,
-                new IsolationLimits(TimeSpan.FromSeconds(r.GetValue(timeout)), r.GetValue(memory)), r.GetValue(isolation), r.InvocationConfiguration.Output, r.InvocationConfiguration.Error)
-            : Run(r.GetValue(ids) ?? [], r.GetValue(all), r.GetValue(assembly), r.GetValue(reference), r.GetValue(outDir)!,
-            new IsolationLimits(TimeSpan.FromSeconds(r.GetValue(timeout)), r.GetValue(memory)), r.GetValue(isolation), r.InvocationConfiguration.Output, r.InvocationConfiguration.Error));
+            { ids, all, assembly, reference, outDir, timeout, memory, isolation, classDir, merge, student, gradescope, junit };
+        command.SetAction(r =>
+        {
+            var limits = new IsolationLimits(TimeSpan.FromSeconds(r.GetValue(timeout)), r.GetValue(memory));
+            var (stdout, stderr) = (r.InvocationConfiguration.Output, r.InvocationConfiguration.Error);
+            bool single = r.GetValue(student) != null || r.GetValue(gradescope) != null || r.GetValue(junit) != null;
+            if (r.GetValue(merge) is { } results)
+            {
+                if (r.GetValue(classDir) != null || r.GetValue(assembly) != null || r.GetValue(reference) || r.GetValue(all) || (r.GetValue(ids) ?? []).Length > 0 || single)
+                    throw new UserError("--merge builds the roster from result files alone; it takes only --out");
+                return ClassRoster.Merge(results, r.GetValue(outDir)!, stdout);
+            }
+            if (r.GetValue(classDir) is { } students)
+            {
+                if (single) throw new UserError("--student, --gradescope and --junit are for one student; --class names each by their folder and writes junit.xml itself");
+                return ClassRoster.Run(students, r.GetValue(ids) ?? [], r.GetValue(all), r.GetValue(assembly), r.GetValue(reference), r.GetValue(outDir)!,
+                    limits, r.GetValue(isolation), stdout, stderr);
+            }
+            return Run(r.GetValue(ids) ?? [], r.GetValue(all), r.GetValue(assembly), r.GetValue(reference), r.GetValue(outDir)!, limits, r.GetValue(isolation),
+                stdout, stderr, r.GetValue(student), r.GetValue(gradescope), r.GetValue(junit));
+        });
         return command;
     }
 
@@ -51,8 +71,11 @@ public static class CheckCommand
     public static Assembly StarterAssembly => typeof(CheckCommand).Assembly;
 
     public static int Run(string[] ids, bool all, string? assemblyPath, bool reference, string outDir, IsolationLimits limits,
-        Isolation isolation, TextWriter stdout, TextWriter stderr)
+        Isolation isolation, TextWriter stdout, TextWriter stderr, string? studentName = null, string? gradescope = null, string? junit = null)
     {
+        if (studentName is { } given && string.IsNullOrWhiteSpace(given)) throw new UserError("--student is empty: give the student's name");
+        if (gradescope != null) OptionValues.CheckOutput("--gradescope", gradescope, isFolder: false);
+        if (junit != null) OptionValues.CheckOutput("--junit", junit, isFolder: false);
         if (all == ids.Length > 0) throw new UserError("give exercise ids or --all (not both, not neither)");
         if (reference && assemblyPath != null) throw new UserError("--reference checks the reference solutions; it does not take --assembly");
         if (assemblyPath is { Length: 0 }) throw new UserError("--assembly is empty: give the student's built .dll");
@@ -60,19 +83,30 @@ public static class CheckCommand
         if (exercises.Count == 0) throw new UserError("the catalogue has no exercises yet");
         if (assemblyPath != null) ExerciseDiscovery.CheckStudentAssembly(assemblyPath);
         CheckReport.Prepare(OptionValues.CheckOutput("--out", outDir, isFolder: true));
-        var results = CheckOne(exercises, assemblyPath, reference, outDir, new References(exercises, limits.Timeout), limits, isolation, stdout, stderr, out string page);
-        int passed = results.Count(r => r.Passed);
-        string who = reference ? "the reference solutions" : assemblyPath != null ? Path.GetFileName(assemblyPath) : "the in-tree starters";
-        stdout.WriteLine($"{passed} of {results.Count} passed ({who}); report: {page}");
-        return passed == results.Count ? ExitCodes.Success : ExitCodes.Failure;
+        string who = studentName ?? (reference ? "the reference solutions" : assemblyPath != null ? Path.GetFileNameWithoutExtension(assemblyPath) : "the in-tree starters");
+        var result = CheckOne(who, exercises, assemblyPath, reference, outDir, new References(exercises, limits.Timeout), limits, isolation, stdout, stderr, out string page);
+        try
+        {
+            if (gradescope != null) AtomicFile.WriteAllText(gradescope, AutograderFormats.Gradescope(result));
+            if (junit != null) AtomicFile.WriteAllText(junit, AutograderFormats.JUnit([result]));
+        }
+        catch (Exception e) when (e is IOException or UnauthorizedAccessException)
+        {
+            throw new UserError($"cannot write the autograder results ({e.Message})");
+        }
+        stdout.WriteLine($"{result.Passed} of {result.Exercises.Count} passed ({who}); report: {page}");
+        return result.Passed == result.Exercises.Count ? ExitCodes.Success : ExitCodes.Failure;
     }
 
-    /// <summary>Checks one student's exercises (or the references) and writes their report into <paramref name="outDir"/>.</summary>
-    internal static List<ExerciseResult> CheckOne(IReadOnlyList<SceneInfo> exercises, string? assemblyPath, bool reference, string outDir,
+    /// <summary>
+    /// Checks one student's exercises (or the references) and writes their report into <paramref name="outDir"/>. Each
+    /// exercise's frames are written as it is judged and only its summary is kept, so the student's images are released
+    /// one exercise at a time.
+    /// </summary>
+    internal static StudentResult CheckOne(string who, IReadOnlyList<SceneInfo> exercises, string? assemblyPath, bool reference, string outDir,
         References references, IsolationLimits limits, Isolation isolation, TextWriter stdout, TextWriter stderr, out string page)
     {
-        string who = reference ? "the reference solutions" : assemblyPath != null ? Path.GetFileName(assemblyPath) : "the in-tree starters";
-        var results = new List<ExerciseResult>();
+        var results = new List<ExerciseSummary>();
         var strays = new List<string>();
         int idWidth = exercises.Max(e => e.Id.Length);
         using (var progress = new Progress("check", exercises.Count, stdout))
@@ -80,8 +114,8 @@ public static class CheckCommand
             void Done(SceneInfo exercise, string student, ExerciseChecker.RenderOutcome outcome)
             {
                 var result = ExerciseChecker.Judge(exercise, student, references.Of(exercise), outcome);
-                results.Add(result);
-                progress.Step(FormatLine(result, idWidth));
+                results.Add(CheckReport.WriteFrames(outDir, result));
+                progress.Step(FormatLine(result.Outcome, exercise.Id, result.Describe(), idWidth));
             }
             if (reference)
             {
@@ -108,13 +142,18 @@ public static class CheckCommand
         }
         foreach (var stray in strays)
             stderr.WriteLine($"warning: {assemblyPath} marks a class [Exercise(\"{stray}\")], but there is no such exercise (see `list`)");
-        page = CheckReport.Write(outDir, $"Exercise check: {who}", results);
-        return results;
+        // In book order, as the exercises were asked for (the student's process may report them in another).
+        var ordered = exercises.Select(e => results.First(r => r.Id == e.Id)).ToList();
+        var result = StudentResult.Of(who, assemblyPath, null, ordered);
+        page = CheckReport.Write(outDir, result);
+        return result;
     }
 
     static string StudentLabel(string? assemblyPath) => assemblyPath != null ? Path.GetFileNameWithoutExtension(assemblyPath) : "GameApplication";
 
-    public static string FormatLine(ExerciseResult r, int idWidth = 0) => $"{(r.Passed ? "PASS" : "FAIL")}  {r.Exercise.Id.PadRight(idWidth)}  {r.Describe()}";
+    /// <summary>"FAIL           polygon-modes  rubric 2/4, failed: …": the outcome, the id, the detail.</summary>
+    public static string FormatLine(Outcome outcome, string id, string detail, int idWidth = 0) =>
+        $"{outcome.Label(),-17}  {id.PadRight(idWidth)}  {detail}";
 
     /// <exception cref="UserError">Unknown id, or a scene that is not an exercise.</exception>
     internal static SceneInfo FindExercise(string id)

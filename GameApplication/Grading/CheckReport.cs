@@ -8,79 +8,118 @@ using GameFramework.Imaging;
 namespace GameApplication.Grading;
 
 /// <summary>
-/// The instructor's page for a <c>check</c> run: a summary table, then per exercise the prompt (book section
-/// and what the scene teaches), the verdict, and student, reference and diff side by side for every frame.
-/// Written as DIR/index.html with the PNGs in DIR/&lt;id&gt;/.
+/// The page of one student's <c>check</c> run, titled with the student's name: a summary table (the exercises the
+/// student attempted first), then per exercise the prompt (book section and what the scene teaches), the outcome, the
+/// rubric items, and for every frame the student's picture over the reference's at 1:1 (a slider and a flicker to
+/// compare, a click to zoom) with the diff. Written as DIR/index.html with the PNGs in DIR/&lt;id&gt;/, beside
+/// summary.csv and the machine-readable DIR/result.json (<see cref="StudentResult"/>).
 /// </summary>
+/// <remarks>
+/// The PNGs are written by <see cref="WriteFrames"/> as each exercise is judged, which keeps only the
+/// <see cref="ExerciseSummary"/>: a student's images are released before the next exercise, and a class is held as
+/// summaries (docs/benchmarks.md has the memory this saves).
+/// </remarks>
 public static class CheckReport
 {
+    const string Style = """
+        body{max-width:1660px}
+        table.summary{margin-bottom:2em}
+        table.summary td,table.summary th{padding:.3em .6em;white-space:nowrap}
+        table.summary td.reason{white-space:normal}
+        tr.unattempted td{color:#777}
+        section{border-top:2px solid #ddd;padding-top:.5em;margin-top:1.5em}
+        .prompt{background:#f4f4f4;padding:.5em .8em;border-left:4px solid #5f9ea0}
+        .reason{color:#c00}
+        figure img{max-width:none;width:800px}
+        figure.zoom img{width:1600px}
+        .missing{width:800px;height:600px}
+        """;
+
+    /// <summary>Writes the figures of <paramref name="result"/> (student, reference, diff per frame) into DIR/&lt;id&gt;/ and returns what is kept of it.</summary>
+    /// <exception cref="UserError">The folder cannot be written.</exception>
+    public static ExerciseSummary WriteFrames(string folder, ExerciseResult result)
+    {
+        var frames = new List<FrameSummary>();
+        try
+        {
+            foreach (var f in result.Frames)
+                frames.Add(new(f.Frame, Png(folder, result.Exercise.Id, f.Frame, "student", f.Student), Png(folder, result.Exercise.Id, f.Frame, "reference", f.Reference),
+                    Png(folder, result.Exercise.Id, f.Frame, "diff", f.Diff?.DiffImage), f.Diff?.Describe()));
+        }
+        catch (Exception e) when (e is IOException or UnauthorizedAccessException)
+        {
+            throw new UserError($"{folder}: cannot write the report's frames ({e.Message})");
+        }
+        return ExerciseSummary.Of(result, frames);
+    }
+
+    static string? Png(string folder, string id, int frame, string kind, RgbaImage? image)
+    {
+        if (image == null) return null;
+        string relative = $"{id}/frame-{frame}.{kind}.png";
+        GameFramework.Imaging.Png.Write(Path.Combine(folder, id, $"frame-{frame}.{kind}.png"), image);
+        return relative;
+    }
+
+    /// <summary>The exercises the student attempted (it ran, right or wrong, or broke) first, each group in book order.</summary>
+    public static IEnumerable<ExerciseSummary> AttemptedFirst(IEnumerable<ExerciseSummary> exercises) =>
+        exercises.Select((e, i) => (e, i)).OrderBy(x => x.e.Outcome.Attempted() ? 0 : 1).ThenBy(x => x.i).Select(x => x.e);
+
+    /// <summary>Writes index.html, summary.csv and result.json for <paramref name="result"/>.</summary>
     /// <returns>The path of index.html.</returns>
     /// <exception cref="UserError">The folder cannot be written.</exception>
-    public static string Write(string folder, string title, IReadOnlyList<ExerciseResult> results)
+    public static string Write(string folder, StudentResult result)
     {
-        var html = new HtmlPage(title, """
-                body{font-family:system-ui,sans-serif;margin:1.5em;color:#222;max-width:1320px}
-                table.summary{border-collapse:collapse;margin-bottom:2em}
-                table.summary td,table.summary th{border:1px solid #ccc;padding:.3em .6em;text-align:left;white-space:nowrap}
-                table.summary td.reason{white-space:normal}
-                .PASS{color:#0a0;font-weight:bold}.FAIL{color:#c00;font-weight:bold}
-                section{border-top:2px solid #ddd;padding-top:.5em;margin-top:1.5em}
-                .prompt{background:#f4f4f4;padding:.5em .8em;border-left:4px solid #5f9ea0}
-                .reason{color:#c00}
-                figure{display:inline-block;margin:.2em;vertical-align:top}
-                figure img{width:388px;image-rendering:pixelated;border:1px solid #999}
-                figcaption{font-size:.85em;color:#555}
-                .missing{width:388px;height:291px;display:flex;align-items:center;justify-content:center;background:#eee;border:1px dashed #999;color:#777}
-                """);
-        int passed = results.Count(r => r.Passed);
-        html.Raw($"<h1>{Encode(title)}</h1><p>{passed} of {results.Count} exercise(s) pass. ")
-            .Raw($"A frame passes when at most {(ImageDiff.DefaultMaxFraction * 100).ToString("0.0", CultureInfo.InvariantCulture)}% of its pixels differ by more than {ImageDiff.DefaultChannelTolerance} in a channel; ")
-            .Raw("in the diff, magenta marks the pixels that differ, grey is the reference dimmed.</p>");
+        var html = new HtmlPage(result.Student, Outcomes.Css + Style);
+        var exercises = AttemptedFirst(result.Exercises).ToList();
+        int passed = result.Passed, attempted = exercises.Count(e => e.Outcome.Attempted());
+        html.Raw($"<h1>{Encode(result.Student)}</h1><p>{passed} of {result.Exercises.Count} exercise(s) pass; {attempted} attempted")
+            .Raw(result.Assembly != null ? $" (<code>{Encode(result.Assembly)}</code>)" : "").Raw(". ")
+            .Raw($"An exact exercise passes when at most {(ImageDiff.DefaultMaxFraction * 100).ToString("0.0", CultureInfo.InvariantCulture)}% of each frame's pixels differ by more than {ImageDiff.DefaultChannelTolerance} in a channel; ")
+            .Raw("a rubric exercise when every item holds. Frames are shown at their size (800x600): click one to zoom; the slider uncovers the reference under the student's frame, ")
+            .Raw("flicker alternates them; in the diff, magenta marks the pixels that differ, grey is the reference dimmed.</p>");
+        if (result.Problem != null) html.Raw($"<p class=reason>{Encode(result.Problem)}</p>");
 
-        html.Raw("<table class=summary><tr><th>exercise</th><th>section</th><th>student</th><th>result</th><th>matching</th><th>worst delta</th><th>reason</th></tr>");
-        foreach (var r in results)
-        {
-            string verdict = r.Passed ? "PASS" : "FAIL";
-            html.Raw($"<tr><td><a href=\"#{Encode(r.Exercise.Id)}\">{Encode(r.Exercise.Id)}</a></td>")
-                .Raw($"<td>{Encode(r.Exercise.Section)} {Encode(r.Exercise.SectionTitle)}</td><td>{Encode(r.StudentName.Split('.')[^1])}</td>")
-                .Raw($"<td class={verdict}>{verdict}</td>")
-                .Raw($"<td>{(r.Failure == null ? ExerciseResult.Percent(r.MatchingFraction) : "–")}</td>")
-                .Raw($"<td>{(r.Failure == null ? r.WorstDelta.ToString(CultureInfo.InvariantCulture) : "–")}</td>")
-                .Raw($"<td class=reason>{Encode(r.Failure ?? r.RubricSummary ?? "")}</td></tr>");
-        }
+        html.Raw("<table class=summary><tr><th>exercise</th><th>section</th><th>result</th><th>judged</th><th>class</th><th>detail</th></tr>");
+        foreach (var e in exercises)
+            html.Raw($"<tr{(e.Outcome.Attempted() ? "" : " class=unattempted")}><td><a href=\"#{Encode(e.Id)}\">{Encode(e.Id)}</a></td>")
+                .Raw($"<td>{Encode(e.Section)}</td><td class={e.Outcome.Code()}>{Encode(e.Outcome.Label())}</td><td>{Encode(e.Judged)}</td>")
+                .Raw($"<td>{Encode(e.StudentClass.Split('.')[^1])}</td><td class=reason>{(e.Passed ? "" : Encode(e.Detail))}</td></tr>");
         html.Raw("</table>");
 
-        foreach (var r in results)
+        foreach (var e in exercises)
         {
-            var s = r.Exercise;
-            string verdict = r.Passed ? "PASS" : "FAIL";
-            html.Raw($"<section id=\"{Encode(s.Id)}\"><h2><span class={verdict}>{verdict}</span> {Encode(s.Id)} — {Encode(s.Title)}</h2>")
+            var s = SceneCatalog.Find(e.Id);
+            html.Raw($"<section id=\"{Encode(s.Id)}\"><h2><span class={e.Outcome.Code()}>{Encode(e.Outcome.Label())}</span> {Encode(s.Id)} — {Encode(s.Title)}</h2>")
                 .Raw($"<div class=prompt><b>Book {Encode(s.Section)} {Encode(s.SectionTitle)}.</b> {Encode(s.Teaches)}")
                 .Raw(s.Keys.Length > 0 ? $"<br><b>Keys:</b> {Encode(s.Keys)}" : "")
                 .Raw("</div>")
-                .Raw($"<p>Student: <code>{Encode(r.StudentName)}</code>. {(r.Failure != null ? $"<span class=reason>{Encode(r.Failure)}</span>" : Encode(r.Describe()))}</p>");
-            if (r.Rubric != null && r.Failure == null)
+                .Raw($"<p>{(e.StudentClass.Length > 0 ? $"Class <code>{Encode(e.StudentClass)}</code>. " : "")}{(e.Passed ? Encode(e.Detail) : $"<span class=reason>{Encode(e.Detail)}</span>")}</p>");
+            if (e.Rubric != null)
             {
                 // Judged by its rubric: the items decide, the diff below is for the eye only.
                 html.Raw("<p>Judged by a rubric from the student's frames alone (the diff with the reference below is not part of the verdict):</p><ul class=rubric>");
-                foreach (var item in r.Rubric)
-                    html.Raw($"<li><span class={(item.Passed ? "PASS" : "FAIL")}>{(item.Passed ? "PASS" : "FAIL")}</span> <b>{Encode(item.Name)}</b>: {Encode(item.Rule)} — {Encode(item.Detail)}</li>");
+                foreach (var item in e.Rubric)
+                    html.Raw($"<li><span class={(item.Passed ? "pass" : "fail")}>{(item.Passed ? "PASS" : "FAIL")}</span> <b>{Encode(item.Name)}</b>: {Encode(item.Rule)} — {Encode(item.Detail)}</li>");
                 html.Raw("</ul>");
             }
-            foreach (var f in r.Frames)
-            {
-                html.Raw($"<h3>frame {f.Frame}{(f.Diff != null ? $": {Encode(f.Diff.Describe())}" : "")}</h3>")
-                    .Raw(Figure(folder, s.Id, f.Frame, "student", f.Student, "student"))
-                    .Raw(Figure(folder, s.Id, f.Frame, "reference", f.Reference, "reference"))
-                    .Raw(Figure(folder, s.Id, f.Frame, "diff", f.Diff?.DiffImage, "diff (magenta = differs)"));
-            }
+            if (e.Outcome.Attempted())
+                foreach (var f in e.Frames)
+                {
+                    html.Raw($"<h3>frame {f.Frame}{(f.Comparison != null ? $": {Encode(f.Comparison)}" : "")}</h3>");
+                    html.Raw(f.Student != null && f.Reference != null
+                        ? HtmlPage.Figure(f.Student, "student over reference:", $"student frame {f.Frame}", (f.Reference, $"reference frame {f.Frame}"))
+                        : HtmlPage.Figure(f.Student, "student", $"student frame {f.Frame}") + HtmlPage.Figure(f.Reference, "reference", $"reference frame {f.Frame}"));
+                    if (f.Diff != null) html.Raw(HtmlPage.Figure(f.Diff, "diff (magenta = differs)", $"diff frame {f.Frame}"));
+                }
             html.Raw("</section>");
         }
 
         string page = Path.Combine(folder, "index.html");
         try
         {
-            AtomicFile.WriteAllText(Path.Combine(folder, "summary.csv"), Csv(results));
+            AtomicFile.WriteAllText(Path.Combine(folder, "summary.csv"), Csv(result));
+            result.Write(folder);
             AtomicFile.WriteAllText(page, html.ToString());
         }
         catch (Exception e) when (e is IOException or UnauthorizedAccessException)
@@ -100,7 +139,7 @@ public static class CheckReport
     {
         try
         {
-            foreach (var name in new[] { "index.html", "summary.csv" })
+            foreach (var name in new[] { "index.html", "summary.csv", StudentResult.FileName })
                 File.Delete(Path.Combine(folder, name));
             if (!Directory.Exists(folder)) return;
             foreach (var sub in Directory.GetDirectories(folder))
@@ -118,24 +157,15 @@ public static class CheckReport
     static bool IsReportFrame(string path) =>
         Path.GetFileName(path).Split('.') is [var frame, "student" or "reference" or "diff", "png"] && frame.StartsWith("frame-", StringComparison.Ordinal);
 
-    /// <summary>One row per exercise, for marking many students in a spreadsheet.</summary>
-    public static string Csv(IReadOnlyList<ExerciseResult> results)
+    /// <summary>One row per exercise (attempted first), for marking in a spreadsheet: the outcome as the page writes it.</summary>
+    public static string Csv(StudentResult result)
     {
-        static string Field(string text) => text.Contains(',') || text.Contains('"') ? $"\"{text.Replace("\"", "\"\"")}\"" : text;
-        var csv = new StringBuilder("exercise,section,student,result,matching,worst_delta,reason\n");
-        foreach (var r in results)
-            csv.Append(string.Join(',', Field(r.Exercise.Id), Field(r.Exercise.Section), Field(r.StudentName), r.Passed ? "PASS" : "FAIL",
-                r.Failure == null ? r.MatchingFraction.ToString("0.000000", CultureInfo.InvariantCulture) : "",
-                r.Failure == null ? r.WorstDelta.ToString(CultureInfo.InvariantCulture) : "", Field(r.Failure ?? r.RubricSummary ?? ""))).Append('\n');
+        var csv = new Reports.Csv("exercise", "section", "student", "class", "result", "judged", "matching", "worst_delta", "detail");
+        foreach (var e in AttemptedFirst(result.Exercises))
+            csv.Row(e.Id, e.Section, result.Student, e.StudentClass, e.Outcome.Label(), e.Judged,
+                e.Matching?.ToString("0.000000", CultureInfo.InvariantCulture) ?? "", e.WorstDelta?.ToString(CultureInfo.InvariantCulture) ?? "",
+                e.Passed ? "" : e.Detail);
         return csv.ToString();
-    }
-
-    static string Figure(string folder, string id, int frame, string kind, RgbaImage? image, string caption)
-    {
-        if (image == null) return $"<figure><div class=missing>no {Encode(kind)} image</div><figcaption>{Encode(caption)}</figcaption></figure>";
-        string relative = $"{id}/frame-{frame}.{kind}.png";
-        Png.Write(Path.Combine(folder, id, $"frame-{frame}.{kind}.png"), image);
-        return $"<figure><img src=\"{Encode(relative)}\" alt=\"{Encode(kind)} frame {frame}\"><figcaption>{Encode(caption)}</figcaption></figure>";
     }
 
     static string Encode(string text) => HtmlPage.Encode(text);

@@ -61,7 +61,7 @@ public static class CheckWorker
             Send(protocol, new WorkerMessage(WorkerMessage.Start, id, student.Name));
             if (student.Create == null)
             {
-                Send(protocol, new WorkerMessage(WorkerMessage.Result, id, student.Name, Failure: student.Problem));
+                Send(protocol, new WorkerMessage(WorkerMessage.Result, id, student.Name, Failure: student.Problem, Kind: Outcome.NotSubmitted));
                 continue;
             }
             var frames = exercise.GoldenFrames.Distinct().Order().ToArray();
@@ -83,7 +83,7 @@ public static class CheckWorker
             }
             catch (Exception e)
             {
-                Send(protocol, new WorkerMessage(WorkerMessage.Result, id, student.Name, Failure: ExerciseChecker.Explain(e, assembly)));
+                Send(protocol, new WorkerMessage(WorkerMessage.Result, id, student.Name, Failure: ExerciseChecker.Explain(e, assembly), Kind: ExerciseChecker.KindOf(e)));
                 // What a failed scene leaves behind (a half-initialised manager, a thread it started) must not reach
                 // the next exercise: the checker starts a fresh process for the rest.
                 return ExitCodes.Success;
@@ -113,8 +113,9 @@ public static class CheckWorker
 /// <summary>One line of the worker's protocol.</summary>
 /// <param name="Event"><see cref="Marked"/> (the ids the assembly marks), <see cref="Start"/> (an exercise begins),
 /// <see cref="Result"/> (its frames are written, or why not), <see cref="Fatal"/> (nothing can be checked).</param>
+/// <param name="Kind">With a <see cref="Failure"/> of a result: what it counts as (not submitted, crashed, an OpenGL error).</param>
 public sealed record WorkerMessage(string Event, string? Id = null, string? Student = null, string? Failure = null,
-    int[]? Frames = null, string[]? Ids = null, bool Environment = false)
+    int[]? Frames = null, string[]? Ids = null, bool Environment = false, Outcome Kind = Outcome.Crashed)
 {
     public const string Marked = "marked", Start = "start", Result = "result", Fatal = "fatal";
 }

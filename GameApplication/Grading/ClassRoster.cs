@@ -7,18 +7,14 @@ using GameFramework;
 
 namespace GameApplication.Grading;
 
-/// <summary>One student of a class: their name (the folder's or the .dll's), their results, or why they could not be checked.</summary>
-public sealed record StudentRow(string Student, string? Assembly, IReadOnlyList<ExerciseResult> Results, string? Problem)
-{
-    public int Passed => Results.Count(r => r.Passed);
-}
-
 /// <summary>
 /// <c>check --all --class DIR</c>: every student of a class in one run. DIR holds one folder per student (with the
 /// student's built .dll in it or in its bin/) or one .dll per student. Each student is checked as
 /// <c>check --assembly</c> would, in processes of their own, so one student's crash, hang or missing file is that
-/// student's FAIL and never stops the others; each gets a report in OUT/&lt;student&gt;/, and OUT/index.html is the
-/// roster (students × exercises, each cell linking to the student's report) with OUT/roster.csv for a gradebook.
+/// student's outcome and never stops the others; each gets a report in OUT/&lt;student&gt;/ (written, and its images
+/// released, before the student's summary joins the roster), and OUT/index.html is the roster (students × exercises,
+/// each cell linking to the student's report) with OUT/roster.csv for a gradebook and OUT/junit.xml.
+/// <c>check --merge DIR</c> builds the same roster from the students' result.json files without rendering.
 /// </summary>
 public static class ClassRoster
 {
@@ -38,7 +34,7 @@ public static class ClassRoster
         // Students are checked side by side, one per processor (each in processes of their own, so nothing of one
         // reaches another); each one's lines are kept and printed in roster order as soon as the students before
         // them are done, so the output reads the same whatever finishes first.
-        var checkedStudents = students.Select(_ => new TaskCompletionSource<(StudentRow Row, string Lines, string Warnings)>()).ToArray();
+        var checkedStudents = students.Select(_ => new TaskCompletionSource<(StudentResult Row, string Lines, string Warnings)>()).ToArray();
         int next = -1;
         for (int worker = 0; worker < Math.Clamp(Environment.ProcessorCount, 1, students.Count); worker++)
             _ = Task.Factory.StartNew(() =>
@@ -50,10 +46,10 @@ public static class ClassRoster
                     catch (Exception e) { checkedStudents[i].SetException(e); } // EnvironmentError: reported below, in roster order
                 }
             }, CancellationToken.None, TaskCreationOptions.LongRunning, TaskScheduler.Default);
-        var rows = new List<StudentRow>();
+        var rows = new List<StudentResult>();
         foreach (var check in checkedStudents)
         {
-            (StudentRow Row, string Lines, string Warnings) result;
+            (StudentResult Row, string Lines, string Warnings) result;
             try { result = check.Task.GetAwaiter().GetResult(); }
             catch (Exception)
             {
@@ -68,22 +64,22 @@ public static class ClassRoster
             stderr.Write(warnings);
             rows.Add(row);
         }
-        string page = Write(folder, exercises, rows);
+        string page = Write(folder, [.. exercises.Select(e => e.Id)], rows.Select(r => (r, (string?)$"{Uri.EscapeDataString(r.Student)}/index.html")).ToList());
         int everything = rows.Count(r => r.Problem == null && r.Passed == exercises.Count);
         stdout.WriteLine($"{everything} of {rows.Count} students passed every exercise; roster: {page}");
         return everything == rows.Count ? ExitCodes.Success : ExitCodes.Failure;
     }
 
     /// <summary>One student, checked as <c>check --assembly</c> would; their lines for stdout and stderr.</summary>
-    static (StudentRow Row, string Lines, string Warnings) CheckStudent(string name, string? assembly, string? problem,
+    static (StudentResult Row, string Lines, string Warnings) CheckStudent(string name, string? assembly, string? problem,
         IReadOnlyList<SceneInfo> exercises, string folder, CheckCommand.References references, IsolationLimits limits, Isolation isolation)
     {
         var (stdout, stderr) = (new StringWriter(), new StringWriter());
         stdout.WriteLine($"== {name}");
         if (problem != null)
         {
-            stdout.WriteLine($"FAIL  {name}: {problem}");
-            return (new(name, assembly, [], problem), stdout.ToString(), "");
+            stdout.WriteLine($"{"NOT CHECKED",-17}  {name}: {problem}");
+            return (StudentResult.Of(name, assembly, problem, []), stdout.ToString(), "");
         }
         string studentOut = Path.Combine(folder, name);
         try
@@ -91,14 +87,14 @@ public static class ClassRoster
             ExerciseDiscovery.CheckStudentAssembly(assembly!);
             Directory.CreateDirectory(studentOut);
             CheckReport.Prepare(studentOut);
-            var results = CheckCommand.CheckOne(exercises, assembly, false, studentOut, references, limits, isolation, stdout, stderr, out _);
-            stdout.WriteLine($"{results.Count(r => r.Passed)} of {results.Count} passed ({name})");
-            return (new(name, assembly, results, null), stdout.ToString(), stderr.ToString());
+            var result = CheckCommand.CheckOne(name, exercises, assembly, false, studentOut, references, limits, isolation, stdout, stderr, out _);
+            stdout.WriteLine($"{result.Passed} of {result.Exercises.Count} passed ({name})");
+            return (result, stdout.ToString(), stderr.ToString());
         }
         catch (UserError e)
         {
-            stdout.WriteLine($"FAIL  {name}: {e.Message}");
-            return (new(name, assembly, [], e.Message), stdout.ToString(), stderr.ToString());
+            stdout.WriteLine($"{"NOT CHECKED",-17}  {name}: {e.Message}");
+            return (StudentResult.Of(name, assembly, e.Message, []), stdout.ToString(), stderr.ToString());
         }
     }
 
@@ -128,57 +124,109 @@ public static class ClassRoster
 
     static bool IsStudents(string dll) => !Companion.Contains(Path.GetFileNameWithoutExtension(dll), StringComparer.OrdinalIgnoreCase);
 
-    /// <summary>Writes index.html (the roster) and roster.csv; returns the page's path.</summary>
-    public static string Write(string folder, IReadOnlyList<SceneInfo> exercises, IReadOnlyList<StudentRow> rows)
+    /// <summary>
+    /// <c>check --merge DIR</c>: the roster of the result.json files found under <paramref name="resultsDir"/> (at any
+    /// depth: one folder per student, as CI artifacts download), in student order, without rendering anything. Each
+    /// row links to the report beside its result file when there is one. A file that is not a result is an error
+    /// naming it; two results for one student are an error naming both.
+    /// </summary>
+    public static int Merge(string resultsDir, string outDir, TextWriter stdout)
+    {
+        if (!Directory.Exists(resultsDir)) throw new UserError($"--merge {resultsDir}: no such folder");
+        string folder = OptionValues.CheckOutput("--out", outDir, isFolder: true);
+        var files = Directory.GetFiles(resultsDir, StudentResult.FileName, SearchOption.AllDirectories).Order(StringComparer.Ordinal).ToList();
+        if (files.Count == 0) throw new UserError($"--merge {resultsDir}: no {StudentResult.FileName} in it or its folders");
+        var rows = new List<(StudentResult Result, string? Link, string File)>();
+        foreach (var file in files)
+        {
+            var result = StudentResult.Read(file);
+            if (rows.FirstOrDefault(r => r.Result.Student == result.Student) is { Result: not null } twin)
+                throw new UserError($"{file}: a second result for {result.Student} (the first: {twin.File})");
+            string report = Path.Combine(Path.GetDirectoryName(file)!, "index.html");
+            rows.Add((result, File.Exists(report) ? HtmlPage.Link(folder, report) : null, file));
+        }
+        rows.Sort((a, b) => string.CompareOrdinal(a.Result.Student, b.Result.Student));
+        // The exercises: the catalogue's that any result holds, in book order, then any this checker does not know.
+        var held = rows.SelectMany(r => r.Result.Exercises.Select(e => e.Id)).Distinct().ToList();
+        var ids = CheckCommand.Exercises.Select(e => e.Id).Where(held.Contains).Concat(held.Where(id => !CheckCommand.Exercises.Any(e => e.Id == id))).ToList();
+        string page = Write(folder, ids, [.. rows.Select(r => (r.Result, r.Link))]);
+        int everything = rows.Count(r => r.Result.Problem == null && ids.All(id => r.Result.Exercises.Any(e => e.Id == id && e.Passed)));
+        stdout.WriteLine($"{rows.Count} result file(s) merged; {everything} of {rows.Count} students passed every exercise; roster: {page}");
+        return ExitCodes.Success;
+    }
+
+    /// <summary>
+    /// Writes index.html (the roster), roster.csv and junit.xml; returns the page's path. The roster fits a 1280-px
+    /// screen for the 31 exercises: compact cells (a symbol, the outcome on hover and in the legend), the exercise
+    /// names written upwards, the student's name and score sticky at the left when the table scrolls.
+    /// </summary>
+    public static string Write(string folder, IReadOnlyList<string> exercises, IReadOnlyList<(StudentResult Result, string? Link)> rows)
     {
         static string E(string text) => HtmlPage.Encode(text);
-        var html = new HtmlPage("Class roster", """
-            body{font-family:system-ui,sans-serif;margin:1.5em;color:#222}
-            table{border-collapse:collapse}td,th{border:1px solid #ccc;padding:.25em .5em;text-align:center}
-            th.ex{writing-mode:vertical-rl;transform:rotate(180deg);font-weight:normal;font-size:.85em}
-            td.PASS{background:#d7f5d7}td.FAIL{background:#f8d3d3}td.student{text-align:left}td.problem{text-align:left;color:#a00}
-            a{color:inherit}
+        var html = new HtmlPage("Class roster", Outcomes.Css + """
+            body{margin:1em}
+            .scroll{overflow-x:auto;max-width:100%}
+            table.roster{border-collapse:separate;border-spacing:0;font-size:.85em}
+            table.roster td,table.roster th{border:1px solid #ccc;border-width:0 1px 1px 0;padding:2px 3px;text-align:center;min-width:22px}
+            th.ex{writing-mode:vertical-rl;transform:rotate(180deg);font-weight:normal;height:11em;white-space:nowrap;text-align:left}
+            .student{position:sticky;left:0;background:#fafafa;text-align:left;z-index:1;max-width:11em;overflow:hidden;text-overflow:ellipsis;white-space:nowrap}
+            .passed{position:sticky;left:11.5em;background:#fafafa;z-index:1}
+            th.student,td.student{min-width:11em}
+            td.problem{text-align:left;color:#a00}
+            table.roster a{color:inherit;text-decoration:none;display:block}
+            .legend span{margin-right:1em;padding:0 .3em}
             """);
-        int complete = rows.Count(r => r.Problem == null && r.Passed == exercises.Count);
+        int complete = rows.Count(r => r.Result.Problem == null && exercises.All(id => r.Result.Exercises.Any(e => e.Id == id && e.Passed)));
         html.Raw($"<h1>Class roster</h1><p class=summary>{rows.Count} students, {exercises.Count} exercises: " +
-            $"<span id=complete>{complete}</span> passed every exercise, <span id=checked>{rows.Count(r => r.Problem == null)}</span> could be checked. " +
-            "Each cell links to the student's report.</p>");
-        html.Raw("<table class=roster><tr><th>student</th><th>passed</th>");
-        foreach (var e in exercises) html.Raw($"<th class=ex>{E(e.Id)}</th>");
+            $"<span id=complete>{complete}</span> passed every exercise, <span id=checked>{rows.Count(r => r.Result.Problem == null)}</span> could be checked. " +
+            "Each cell links to the student's report.</p><p class=legend>");
+        foreach (var o in Enum.GetValues<Outcome>()) html.Raw($"<span class={o.Code()}>{E(o.Short())} {E(o.Label())}</span>");
+        html.Raw("</p><div class=scroll><table class=roster><tr><th class=student>student</th><th class=passed>passed</th>");
+        foreach (var id in exercises) html.Raw($"<th class=ex>{E(id)}</th>");
         html.Raw("</tr>");
-        foreach (var row in rows)
+        foreach (var (row, link) in rows)
         {
-            html.Raw($"<tr class=student-row><td class=student>{(row.Problem == null ? $"<a href=\"{E(Uri.EscapeDataString(row.Student))}/index.html\">{E(row.Student)}</a>" : E(row.Student))}</td>");
+            html.Raw($"<tr class=student-row><td class=student title=\"{E(row.Student)}\">{(link != null ? $"<a href=\"{E(link)}\">{E(row.Student)}</a>" : E(row.Student))}</td>");
             html.Raw($"<td class=passed>{row.Passed}/{exercises.Count}</td>");
             if (row.Problem != null)
             {
                 html.Raw($"<td class=problem colspan={exercises.Count}>{E(row.Problem)}</td></tr>");
                 continue;
             }
-            foreach (var e in exercises)
+            foreach (var id in exercises)
             {
-                var r = row.Results.FirstOrDefault(x => x.Exercise.Id == e.Id);
-                string verdict = r?.Passed == true ? "PASS" : "FAIL";
-                html.Raw($"<td class={verdict} title=\"{E(r?.Describe() ?? "not checked")}\"><a href=\"{E(Uri.EscapeDataString(row.Student))}/index.html#{E(e.Id)}\">{verdict}</a></td>");
+                var e = row.Exercises.FirstOrDefault(x => x.Id == id);
+                if (e == null) { html.Raw("<td class=not-checked title=\"not checked\"></td>"); continue; }
+                string text = E(e.Outcome.Short());
+                html.Raw($"<td class=\"{e.Outcome.Code()}\" data-outcome=\"{E(e.Outcome.Label())}\" title=\"{E(id)}: {E(e.Outcome.Label())}: {E(e.Detail)}\">")
+                    .Raw(link != null ? $"<a href=\"{E(link)}#{E(id)}\">{text}</a>" : text).Raw("</td>");
             }
             html.Raw("</tr>");
         }
-        html.Raw("</table>");
+        html.Raw("</table></div>");
         string page = Path.Combine(folder, "index.html");
-        AtomicFile.WriteAllText(page, html.ToString());
-        AtomicFile.WriteAllText(Path.Combine(folder, "roster.csv"), Csv(exercises, rows));
+        var results = rows.Select(r => r.Result).ToList();
+        try
+        {
+            AtomicFile.WriteAllText(page, html.ToString());
+            AtomicFile.WriteAllText(Path.Combine(folder, "roster.csv"), Csv(exercises, results));
+            AtomicFile.WriteAllText(Path.Combine(folder, "junit.xml"), AutograderFormats.JUnit(results));
+        }
+        catch (Exception e) when (e is IOException or UnauthorizedAccessException)
+        {
+            throw new UserError($"{page}: cannot write the roster ({e.Message})");
+        }
         return page;
     }
 
-    /// <summary>One row per student: name, exercises passed, then PASS/FAIL per exercise, then the problem if any.</summary>
-    public static string Csv(IReadOnlyList<SceneInfo> exercises, IReadOnlyList<StudentRow> rows)
+    /// <summary>One row per student: name, exercises passed, then the outcome per exercise (as the pages write it), then the problem if any.</summary>
+    public static string Csv(IReadOnlyList<string> exercises, IReadOnlyList<StudentResult> rows)
     {
-        static string Field(string text) => text.Contains(',') || text.Contains('"') || text.Contains('\n') ? $"\"{text.Replace("\"", "\"\"")}\"" : text;
-        var csv = new StringBuilder("student,passed," + string.Join(',', exercises.Select(e => Field(e.Id))) + ",problem\n");
+        var csv = new Reports.Csv(["student", "passed", .. exercises, "problem"]);
         foreach (var row in rows)
-            csv.Append(Field(row.Student)).Append(',').Append(row.Passed.ToString(CultureInfo.InvariantCulture)).Append(',')
-                .Append(string.Join(',', exercises.Select(e => row.Problem != null ? "" : row.Results.FirstOrDefault(r => r.Exercise.Id == e.Id)?.Passed == true ? "PASS" : "FAIL")))
-                .Append(',').Append(Field(row.Problem ?? "")).Append('\n');
+            csv.Row([row.Student, row.Passed.ToString(CultureInfo.InvariantCulture),
+                .. exercises.Select(id => row.Problem != null ? "" : row.Exercises.FirstOrDefault(r => r.Id == id)?.Outcome.Label() ?? ""),
+                row.Problem ?? ""]);
         return csv.ToString();
     }
 }

@@ -12,12 +12,15 @@ namespace GameApplication.Grading;
 public sealed record FrameComparison(int Frame, RgbaImage? Student, RgbaImage? Reference, DiffResult? Diff);
 
 /// <summary>The verdict on one exercise.</summary>
+/// <param name="Outcome">PASS, FAIL (a wrong picture, a rubric item, an OpenGL error), or why the picture could not be judged.</param>
 /// <param name="Failure">Why the student's scene could not be compared (threw, GL error, timed out, missing); null when it rendered.</param>
 /// <param name="Rubric">For an exercise judged by a rubric (<see cref="Grading.Rubric"/>): each item and whether the student's
 /// frames have it; the verdict is then the rubric's, and the diff with the reference is only shown.</param>
-public sealed record ExerciseResult(SceneInfo Exercise, string StudentName, bool Passed, string? Failure, IReadOnlyList<FrameComparison> Frames,
+public sealed record ExerciseResult(SceneInfo Exercise, string StudentName, Outcome Outcome, string? Failure, IReadOnlyList<FrameComparison> Frames,
     IReadOnlyList<RubricItem>? Rubric = null)
 {
+    public bool Passed => Outcome == Outcome.Pass;
+
     /// <summary>"rubric 3/4, failed: small (bound 71x54 px; …)", or null for an exercise judged exactly.</summary>
     public string? RubricSummary => Rubric == null || Failure != null ? null :
         $"rubric {Rubric.Count(i => i.Passed)}/{Rubric.Count}" +
@@ -68,9 +71,9 @@ public static class ExerciseChecker
     {
         var frames = exercise.GoldenFrames.Distinct().Order().ToArray();
         if (reference.Failure != null)
-            return new(exercise, studentName, false, $"the reference scene itself failed: {reference.Failure}", []);
+            return new(exercise, studentName, Outcome.Fail, $"the reference scene itself failed: {reference.Failure}", []);
         if (student.Failure != null || student.Images == null)
-            return new(exercise, studentName, false, student.Failure ?? "no frames", Frames(frames, reference.Images, null));
+            return new(exercise, studentName, student.Kind, student.Failure ?? "no frames", Frames(frames, reference.Images, null));
 
         var compared = Frames(frames, reference.Images, student.Images)
             .Select(f => f with { Diff = ImageDiff.Compare(f.Reference!, f.Student!, channelTolerance) }).ToList();
@@ -78,10 +81,10 @@ public static class ExerciseChecker
         if (Rubric.For(exercise.Id) is { } rubric)
         {
             var items = rubric(student.Images);
-            return new(exercise, studentName, items.All(i => i.Passed), null, compared, items);
+            return new(exercise, studentName, items.All(i => i.Passed) ? Outcome.Pass : Outcome.Fail, null, compared, items);
         }
         bool passed = compared.All(f => ImageDiff.Passes(f.Diff!, maxFraction));
-        return new(exercise, studentName, passed, null, compared);
+        return new(exercise, studentName, passed ? Outcome.Pass : Outcome.Fail, null, compared);
     }
 
     static List<FrameComparison> Frames(int[] frames, IReadOnlyList<(int Frame, RgbaImage Image)>? reference, IReadOnlyList<(int Frame, RgbaImage Image)>? student) =>
@@ -89,7 +92,17 @@ public static class ExerciseChecker
             student?.First(s => s.Frame == n).Image, reference?.First(r => r.Frame == n).Image, null)).ToList();
 
     /// <summary>The frames, or why there are none.</summary>
-    public sealed record RenderOutcome(IReadOnlyList<(int Frame, RgbaImage Image)>? Images, string? Failure);
+    /// <param name="Kind">What a failure counts as: <see cref="Outcome.Crashed"/> (threw, died), <see cref="Outcome.TimedOut"/>,
+    /// <see cref="Outcome.NotSubmitted"/> (no class for the exercise), <see cref="Outcome.UnchangedStarter"/> (the class is the
+    /// untouched starter) or <see cref="Outcome.Fail"/> (an OpenGL error: the scene ran, wrongly). Ignored when there are frames.</param>
+    public sealed record RenderOutcome(IReadOnlyList<(int Frame, RgbaImage Image)>? Images, string? Failure, Outcome Kind = Outcome.Crashed);
+
+    /// <summary>What an exception a scene threw counts as: an OpenGL error is a wrong scene (FAIL), anything else a crash.</summary>
+    public static Outcome KindOf(Exception e)
+    {
+        while (e is TargetInvocationException or TypeInitializationException && e.InnerException != null) e = e.InnerException;
+        return e is GLErrorException ? Outcome.Fail : Outcome.Crashed;
+    }
 
     /// <summary>
     /// Renders one of our own scenes (a reference, a gallery card) on a new background thread (an OSMesa context is
@@ -109,10 +122,10 @@ public static class ExerciseChecker
         }) { IsBackground = true, Name = "scene render" };
         thread.Start();
         if (!thread.Join(timeout))
-            return new(null, $"timed out: no result after {timeout.TotalSeconds.ToString("0.###", CultureInfo.InvariantCulture)} s (a loop that never ends in Initialize, Update or Render?)");
+            return new(null, $"timed out: no result after {timeout.TotalSeconds.ToString("0.###", CultureInfo.InvariantCulture)} s (a loop that never ends in Initialize, Update or Render?)", Outcome.TimedOut);
         // No libOSMesa or no context: the machine cannot render at all, so no exercise can be checked.
         if (error is DllNotFoundException or EntryPointNotFoundException or OffscreenUnavailableException) throw error;
-        return error == null ? new(images, null) : new(null, Explain(error, null));
+        return error == null ? new(images, null) : new(null, Explain(error, null), KindOf(error));
     }
 
     /// <summary>

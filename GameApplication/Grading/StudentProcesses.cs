@@ -93,6 +93,7 @@ public sealed class StudentProcesses(string? assemblyPath, IsolationLimits limit
 
         var remaining = new List<string>(ids);
         string? current = null, currentStudent = null, killedBecause = null;
+        bool timedOut = false;
         var clock = Stopwatch.StartNew();
         var deadline = limits.Timeout + IsolationLimits.StartupAllowance;
         try
@@ -119,7 +120,7 @@ public sealed class StudentProcesses(string? assemblyPath, IsolationLimits limit
                         case WorkerMessage.Result when message.Id != null && message.Id == current:
                             remaining.Remove(current);
                             done(new(current, message.Student ?? "", message.Failure != null
-                                ? new(null, message.Failure)
+                                ? new(null, message.Failure, message.Kind)
                                 : ReadFrames(frames, current, message.Frames ?? [])));
                             (current, currentStudent) = (null, null);
                             clock.Restart();
@@ -130,6 +131,7 @@ public sealed class StudentProcesses(string? assemblyPath, IsolationLimits limit
                 }
                 if (clock.Elapsed > deadline)
                 {
+                    timedOut = true;
                     killedBecause = current != null
                         ? $"timed out: no result after {Seconds(limits.Timeout)} s (a loop that never ends in Initialize, Update or Render?)"
                         : $"timed out: the student's code did not start within {Seconds(deadline)} s (a static constructor or module initializer that never ends?)";
@@ -156,7 +158,7 @@ public sealed class StudentProcesses(string? assemblyPath, IsolationLimits limit
         string? victim = current ?? (remaining.Count == ids.Count ? remaining[0] : null);
         if (victim == null) return;
         string reason = killedBecause ?? CrashReason(process.ExitCode, stderr.ToString());
-        done(new(victim, currentStudent ?? "", new(null, reason)));
+        done(new(victim, currentStudent ?? "", new(null, reason, timedOut ? Outcome.TimedOut : Outcome.Crashed)));
     }
 
     Process Start(List<string> ids, string work, string frames)

@@ -16,7 +16,12 @@ public sealed class HtmlPage
         body{font-family:system-ui,sans-serif;margin:1.5em;color:#222;background:#fafafa}
         h2{border-bottom:2px solid #5f9ea0;padding-bottom:.2em;margin-top:1.6em}
         figure{display:inline-block;margin:0 8px 8px 0;vertical-align:top;text-align:center;font-size:.85em;color:#555}
-        figure img{max-width:400px;border:1px solid #999;display:block;image-rendering:pixelated}
+        figure img{max-width:400px;border:1px solid #999;display:block;image-rendering:pixelated;cursor:zoom-in}
+        figure.zoom img{max-width:none;width:auto;height:auto;cursor:zoom-out}
+        figure.compare .stack{position:relative;display:inline-block}
+        figure.compare img.over{position:absolute;top:0;left:0;clip-path:inset(0 calc(100% - var(--cut)) 0 0)}
+        figure.compare.flicker img.over{clip-path:none;animation:flicker 1s steps(1) infinite}
+        @keyframes flicker{50%{opacity:0}}
         .missing{width:400px;height:300px;border:1px dashed #999;display:flex;align-items:center;justify-content:center}
         .PASS{color:#080;font-weight:bold}.FAIL{color:#c00;font-weight:bold}.failed{color:#c00}
         table{border-collapse:collapse}td,th{border:1px solid #ccc;padding:2px 6px;text-align:left;vertical-align:top}
@@ -52,12 +57,24 @@ public sealed class HtmlPage
         return this;
     }
 
-    /// <summary>One frame as a figure: the image at <paramref name="src"/> (relative to the page) with its caption,
-    /// or a dashed box saying it is missing when <paramref name="src"/> is null.</summary>
-    public static string Figure(string? src, string caption, string alt)
+    /// <summary>
+    /// One frame as a figure (the one figure builder: the gallery, the check report and the golden failures use it):
+    /// the image at <paramref name="src"/> (relative to the page) with its caption, or a dashed box saying it is missing
+    /// when <paramref name="src"/> is null. A click on the image zooms it (to its own size, or what the page's style
+    /// says) and back. With <paramref name="under"/>, a second image lies beneath the first, the same size: a slider
+    /// uncovers it from the right and "flicker" alternates the two, so a one-pixel difference shows.
+    /// </summary>
+    public static string Figure(string? src, string caption, string alt, (string Src, string Alt)? under = null)
     {
+        const string Zoom = " onclick=\"this.closest('figure').classList.toggle('zoom')\"";
         if (src == null) return $"<figure><div class=missing>no {Encode(alt)}</div><figcaption>{Encode(caption)}</figcaption></figure>";
-        return $"<figure><a href=\"{Encode(src)}\"><img src=\"{Encode(src)}\" alt=\"{Encode(alt)}\"></a><figcaption>{Encode(caption)}</figcaption></figure>";
+        if (under is not { } below)
+            return $"<figure><img src=\"{Encode(src)}\" alt=\"{Encode(alt)}\" loading=lazy{Zoom}><figcaption>{Encode(caption)}</figcaption></figure>";
+        return $"<figure class=compare><div class=stack style=\"--cut:100%\"><img src=\"{Encode(below.Src)}\" alt=\"{Encode(below.Alt)}\" loading=lazy{Zoom}>"
+            + $"<img class=over src=\"{Encode(src)}\" alt=\"{Encode(alt)}\" loading=lazy{Zoom}></div>"
+            + $"<figcaption>{Encode(caption)} <input type=range min=0 max=100 value=100 aria-label=\"{Encode(alt)} / {Encode(below.Alt)}\" "
+            + "oninput=\"this.closest('figure').querySelector('.stack').style.setProperty('--cut',this.value+'%')\"> "
+            + "<label><input type=checkbox onchange=\"this.closest('figure').classList.toggle('flicker',this.checked)\"> flicker</label></figcaption></figure>";
     }
 
     /// <summary>A path from <paramref name="fromFolder"/> to <paramref name="file"/>, with forward slashes, for a link.</summary>
