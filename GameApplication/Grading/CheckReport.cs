@@ -65,6 +65,10 @@ public static class CheckReport
     public static IEnumerable<ExerciseSummary> AttemptedFirst(IEnumerable<ExerciseSummary> exercises) =>
         exercises.Select((e, i) => (e, i)).OrderBy(x => x.e.Outcome.Attempted() ? 0 : 1).ThenBy(x => x.i).Select(x => x.e);
 
+    /// <summary>Writes the figures of <paramref name="results"/> and then the report of <paramref name="student"/>.</summary>
+    public static string Write(string folder, string student, IReadOnlyList<ExerciseResult> results) =>
+        Write(folder, StudentResult.Of(student, null, null, [.. results.Select(r => WriteFrames(folder, r))]));
+
     /// <summary>Writes index.html, summary.csv and result.json for <paramref name="result"/>.</summary>
     /// <returns>The path of index.html.</returns>
     /// <exception cref="UserError">The folder cannot be written.</exception>
@@ -89,10 +93,9 @@ public static class CheckReport
 
         foreach (var e in exercises)
         {
-            var s = SceneCatalog.Find(e.Id);
-            html.Raw($"<section id=\"{Encode(s.Id)}\"><h2><span class={e.Outcome.Code()}>{Encode(e.Outcome.Label())}</span> {Encode(s.Id)} — {Encode(s.Title)}</h2>")
-                .Raw($"<div class=prompt><b>Book {Encode(s.Section)} {Encode(s.SectionTitle)}.</b> {Encode(s.Teaches)}")
-                .Raw(s.Keys.Length > 0 ? $"<br><b>Keys:</b> {Encode(s.Keys)}" : "")
+            html.Raw($"<section id=\"{Encode(e.Id)}\"><h2><span class={e.Outcome.Code()}>{Encode(e.Outcome.Label())}</span> {Encode(e.Id)} — {Encode(e.Title)}</h2>")
+                .Raw($"<div class=prompt><b>Book {Encode(e.Section)} {Encode(e.SectionTitle)}.</b> {Encode(e.Prompt)}")
+                .Raw(e.Keys.Length > 0 ? $"<br><b>Keys:</b> {Encode(e.Keys)}" : "")
                 .Raw("</div>")
                 .Raw($"<p>{(e.StudentClass.Length > 0 ? $"Class <code>{Encode(e.StudentClass)}</code>. " : "")}{(e.Passed ? Encode(e.Detail) : $"<span class=reason>{Encode(e.Detail)}</span>")}</p>");
             if (e.Rubric != null)

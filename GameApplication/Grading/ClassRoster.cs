@@ -64,7 +64,7 @@ public static class ClassRoster
             stderr.Write(warnings);
             rows.Add(row);
         }
-        string page = Write(folder, [.. exercises.Select(e => e.Id)], rows.Select(r => (r, (string?)$"{Uri.EscapeDataString(r.Student)}/index.html")).ToList());
+        string page = Write(folder, [.. exercises.Select(e => e.Id)], rows.Select(r => (r, r.Problem == null ? $"{Uri.EscapeDataString(r.Student)}/index.html" : null)).ToList());
         int everything = rows.Count(r => r.Problem == null && r.Passed == exercises.Count);
         stdout.WriteLine($"{everything} of {rows.Count} students passed every exercise; roster: {page}");
         return everything == rows.Count ? ExitCodes.Success : ExitCodes.Failure;

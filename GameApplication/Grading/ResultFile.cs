@@ -17,14 +17,15 @@ public sealed record FrameSummary(int Frame, string? Student, string? Reference,
 /// <param name="Judged">"exact" (pixel diff with the reference) or "rubric" (items from the student's frames alone).</param>
 /// <param name="Detail">The line the console prints: the matching fraction, the failed rubric items, or the failure's reason.</param>
 /// <param name="Matching">Fraction of pixels within tolerance over all frames; null when nothing was compared.</param>
-public sealed record ExerciseSummary(string Id, string Section, string Title, string StudentClass, Outcome Outcome, string Judged, string Detail,
-    double? Matching, int? WorstDelta, IReadOnlyList<RubricItem>? Rubric, IReadOnlyList<FrameSummary> Frames)
+/// <param name="Prompt">The exercise's task as the catalogue words it (with <see cref="SectionTitle"/> and <see cref="Keys"/>, what the report shows).</param>
+public sealed record ExerciseSummary(string Id, string Section, string SectionTitle, string Title, string Prompt, string Keys, string StudentClass,
+    Outcome Outcome, string Judged, string Detail, double? Matching, int? WorstDelta, IReadOnlyList<RubricItem>? Rubric, IReadOnlyList<FrameSummary> Frames)
 {
     public bool Passed => Outcome == Outcome.Pass;
 
     /// <summary>The exercise's verdict, from a result whose frames were written to <paramref name="frames"/>.</summary>
     public static ExerciseSummary Of(ExerciseResult r, IReadOnlyList<FrameSummary> frames) => new(
-        r.Exercise.Id, r.Exercise.Section, r.Exercise.Title, r.StudentName, r.Outcome, Grading.Rubric.For(r.Exercise.Id) != null ? "rubric" : "exact",
+        r.Exercise.Id, r.Exercise.Section, r.Exercise.SectionTitle, r.Exercise.Title, r.Exercise.Teaches, r.Exercise.Keys, r.StudentName, r.Outcome, Grading.Rubric.For(r.Exercise.Id) != null ? "rubric" : "exact",
         r.Describe(), r.Failure == null ? r.MatchingFraction : null, r.Failure == null ? r.WorstDelta : null, r.Failure == null ? r.Rubric : null, frames);
 }
 

@@ -23,11 +23,16 @@ public static class Rubric
         "matrix-stack" => MatrixStack,
         "parent-child" => ParentChild,
         "ortho-aspect" => OrthoAspect,
+        "polygon-modes" => PolygonModes,
+        "culling" => Culling,
+        "polygon-smooth" => PolygonSmooth,
+        "solar-system" or "solar-system-custom" => SolarSystem,
         _ => null,
     };
 
     /// <summary>The exercises judged by a rubric.</summary>
-    public static readonly IReadOnlyList<string> Exercises = ["matrix-stack", "ortho-aspect", "parent-child"];
+    public static readonly IReadOnlyList<string> Exercises =
+        ["culling", "matrix-stack", "ortho-aspect", "parent-child", "polygon-modes", "polygon-smooth", "solar-system", "solar-system-custom"];
 
     static string F(FormattableString s) => s.ToString(CultureInfo.InvariantCulture);
 
@@ -154,6 +159,199 @@ public static class Rubric
             F($"width/height {cubeOn.Width}/{cubeOn.Height} in frame 0, {cubeOff.Width}/{cubeOff.Height} in frame 30: x{ratio:0.000}, the window's aspect is {aspect:0.000}")));
         return items;
     }
+    // ---- shapes on a cleared window (1.4.7) ---------------------------------------------------------------
+
+    /// <summary>The clear colour: the commonest pixel of the frame.</summary>
+    static (int R, int G, int B) Background(RgbaImage image)
+    {
+        var counts = new Dictionary<int, int>();
+        for (int i = 0; i < image.Width * image.Height; i += 7) // a sample is plenty: the clear colour covers most of the frame
+        {
+            int key = image.Pixels[4 * i] << 16 | image.Pixels[4 * i + 1] << 8 | image.Pixels[4 * i + 2];
+            counts[key] = counts.GetValueOrDefault(key) + 1;
+        }
+        int bg = counts.MaxBy(c => c.Value).Key;
+        return (bg >> 16 & 255, bg >> 8 & 255, bg & 255);
+    }
+
+    /// <summary>A pixel that is not the clear colour (by more than 40 in a channel: what is drawn, whatever its colour).</summary>
+    static Func<int, int, int, bool> Drawn((int R, int G, int B) bg) =>
+        (r, g, b) => Math.Abs(r - bg.R) > 40 || Math.Abs(g - bg.G) > 40 || Math.Abs(b - bg.B) > 40;
+
+    /// <summary>The drawn shapes of a frame, 8-connected (a one-pixel diagonal edge is one shape).</summary>
+    static List<Blob> Shapes(RgbaImage image) => Blob.All(image, Drawn(Background(image)), erode: 0, eightConnected: true);
+
+    /// <summary>How much of its bounding box a shape fills: 1 for an upright filled square, 0.5 for a filled diamond or
+    /// at most 0.5 for any filled triangle, a few hundredths for an outline.</summary>
+    static double Fill(Blob b) => b.Area / (double)(b.Width * b.Height);
+
+    static readonly int[] Windings = [0, 1];
+
+    static bool IsPoint(Blob b) => b.Width <= 4 && b.Height <= 4;
+
+    static bool IsTriangle(Blob b) => b.Area >= 200 && Fill(b) is >= 0.2 and <= 0.56;
+
+    /// <summary>
+    /// "Draw five squares, each with Begin(Polygon) and four vertices within -1..1 at z = 0, giving each a different polygon
+    /// mode in this order: Front Line, Back Point, FrontAndBack Fill, Back Line, FrontAndBack Line." Where the squares
+    /// go, how big and which way round they are wound is left open. The modes accumulate per face: square 1 shows as an
+    /// outline when wound counter-clockwise (front) or filled when clockwise (back, still Fill); square 2 as an outline or
+    /// as four points; square 3 filled; square 4 filled or an outline; square 5 an outline. So the picture holds five
+    /// shapes whose kinds (filled, outline, points) are one of the mixes those windings give: 2 filled and 3 outlines
+    /// for the reference's counter-clockwise squares, 2 filled, 2 outlines and 1 of points when all are clockwise.
+    /// </summary>
+    static IReadOnlyList<RubricItem> PolygonModes(IReadOnlyList<(int Frame, RgbaImage Image)> frames)
+    {
+        var image = Frame(frames, 0);
+        var shapes = Shapes(image);
+        var points = shapes.Where(IsPoint).ToList();
+        var filled = shapes.Where(b => !IsPoint(b) && Fill(b) >= 0.3).ToList();
+        var outlines = shapes.Where(b => !IsPoint(b) && Fill(b) < 0.3).ToList();
+        int pointSquares = (points.Count + 3) / 4;
+        int squares = filled.Count + outlines.Count + pointSquares;
+        string counted = F($"{filled.Count} filled, {outlines.Count} outline(s), {points.Count} point(s) ({pointSquares} square(s) of points)");
+        var items = new List<RubricItem>
+        {
+            new("five squares", "five squares are drawn (a square of points shows as its four corners)", squares == 5, counted),
+        };
+        var onScreen = shapes.Where(b => b.MinX > 0 && b.MinY > 0 && b.MaxX < image.Width - 1 && b.MaxY < image.Height - 1).Count();
+        items.Add(new("within -1..1", "every square lies inside the window (vertices within -1..1)", shapes.Count > 0 && onScreen == shapes.Count,
+            F($"{shapes.Count - onScreen} of {shapes.Count} shape(s) touch the window's edge")));
+        // Square by square, the kind each winding gives: 1 outline|filled, 2 outline|points, 3 filled, 4 filled|outline, 5 outline.
+        var mixes = (from a in Windings from b in Windings from c in Windings
+                     select (Filled: 1 + a + c, Outlines: 1 + (1 - a) + (1 - b) + (1 - c), Points: b)).Distinct().ToList();
+        bool modes = mixes.Contains((filled.Count, outlines.Count, pointSquares)) && (pointSquares == 0 || points.Count == 4);
+        items.Add(new("modes in order", "the squares show as the five modes in the book's order leave them (modes accumulate per face)", modes,
+            counted + "; possible: " + string.Join(", ", mixes.OrderBy(m => m.Points).ThenBy(m => m.Filled).Select(m => $"{m.Filled}/{m.Outlines}/{m.Points}")) + " (filled/outlines/points)"));
+        return items;
+    }
+
+    /// <summary>
+    /// "Define a polygon with 3 points counter-clockwise. Enable culling: it shows. Add GL.FrontFace(Cw): it disappears."
+    /// Where the triangle is and its colour are open. The script presses Space (FrontFace Ccw to Cw) at update 10, so
+    /// frame 0 shows a filled triangle and frame 30 shows nothing drawn.
+    /// </summary>
+    static IReadOnlyList<RubricItem> Culling(IReadOnlyList<(int Frame, RgbaImage Image)> frames)
+    {
+        var before = Frame(frames, 0);
+        var after = Frame(frames, 30);
+        var triangle = Shapes(before).MaxBy(b => b.Area);
+        var left = Shapes(after).Sum(b => b.Area);
+        bool shows = triangle != null && IsTriangle(triangle);
+        return
+        [
+            new("triangle shows", "frame 0 (FrontFace Ccw, culling on): a filled triangle", shows,
+                triangle == null ? "nothing drawn" : F($"largest shape {triangle.Width}x{triangle.Height} px, {triangle.Area} px, fills {Fill(triangle):0.00} of its box (a triangle: 0.2 to 0.56)")),
+            new("culled", "frame 30 (after Space: FrontFace Cw): the triangle is culled, nothing is drawn", shows && left <= triangle!.Area / 50,
+                F($"{left} px drawn in frame 30") + (triangle != null ? F($" against {triangle.Area} in frame 0") : "")),
+        ];
+    }
+
+    /// <summary>
+    /// "Disable polygon smoothing and draw a triangle on the left; enable it and draw one on the right." The triangles'
+    /// shape, size and colour are open. Mesa's software renderer does not smooth polygons, so the edges themselves cannot
+    /// be judged from its frames: the rubric holds the two triangles and their sides.
+    /// </summary>
+    static IReadOnlyList<RubricItem> PolygonSmooth(IReadOnlyList<(int Frame, RgbaImage Image)> frames)
+    {
+        var image = Frame(frames, 0);
+        var triangles = Shapes(image).Where(b => b.Area >= 200).ToList();
+        double middle = image.Width / 2.0;
+        var onLeft = triangles.Where(t => t.CenterX < middle).ToList();
+        var onRight = triangles.Where(t => t.CenterX >= middle).ToList();
+        return
+        [
+            new("two triangles", "two filled triangles", triangles.Count == 2 && triangles.All(IsTriangle),
+                F($"{triangles.Count} shape(s): ") + string.Join(", ", triangles.Select(t => F($"{t.Width}x{t.Height} px filling {Fill(t):0.00} of its box")))),
+            new("left and right", "one triangle on the left half, one on the right", onLeft.Count == 1 && onRight.Count == 1,
+                F($"{onLeft.Count} on the left, {onRight.Count} on the right")),
+        ];
+    }
+
+    // ---- 1.5.11 solar-system ------------------------------------------------------------------------------
+
+    /// <summary>
+    /// "Draw a grid, and on top a small solar system. Only one sun, stationary; at least two planets, each circling the
+    /// sun; every planet at least one moon, circling the planet. They can look identical [to mine] or be different."
+    /// Colours, sizes, orbits, speeds and the camera are open. From the three golden frames (0, 90 and 300 updates):
+    /// the sun is the largest body of frame 0 and does not leave its place; at least two bodies each have a smaller
+    /// body next to them (nearer them than the sun); the bodies move between the frames; thin lines (the grid) are drawn.
+    /// </summary>
+    static IReadOnlyList<RubricItem> SolarSystem(IReadOnlyList<(int Frame, RgbaImage Image)> frames)
+    {
+        var bg = Background(frames[0].Image);
+        var bodies = frames.Select(f => (f.Frame, Bodies: Bodies(f.Image, bg))).ToList();
+        var sun = bodies[0].Bodies.FirstOrDefault();
+        var items = new List<RubricItem>();
+        if (sun == null)
+        {
+            items.Add(new("one stationary sun", "one sun that does not move", false, "no body in frame 0"));
+            items.Add(new("planets with moons", "at least two planets, each with a moon", false, "no bodies"));
+            items.Add(new("orbits", "the planets and moons move", false, "no bodies"));
+        }
+        else
+        {
+            // The sun's colour, from its centre pixel; in every frame its largest area of that colour stays inside the
+            // box it had in frame 0 (a planet passing in front may hide part of it) and keeps most of its size.
+            var image0 = frames[0].Image;
+            int c = 4 * ((int)sun.CenterY * image0.Width + (int)sun.CenterX);
+            var (sr, sg, sb) = (image0.Pixels[c], image0.Pixels[c + 1], image0.Pixels[c + 2]);
+            bool SunColour(int r, int g, int b) => Math.Abs(r - sr) <= 30 && Math.Abs(g - sg) <= 30 && Math.Abs(b - sb) <= 30;
+            var placed = frames.Select(f => (f.Frame, Sun: Blob.Largest(f.Image, SunColour, erode: 1))).ToList();
+            var moved = placed.Where(p => p.Sun == null || p.Sun.MinX < sun.MinX - 3 || p.Sun.MaxX > sun.MaxX + 3 || p.Sun.MinY < sun.MinY - 3
+                || p.Sun.MaxY > sun.MaxY + 3 || p.Sun.Area < sun.Area / 3).Select(p => p.Frame).ToList();
+            items.Add(new("one stationary sun", "one sun, the largest body, that stays where it is", moved.Count == 0,
+                Describe("sun", sun) + (moved.Count == 0 ? " in every frame" : $"; elsewhere in frame {string.Join(", ", moved)}")));
+
+            // In each frame: a body with a smaller body next to it (within four of its radii, nearer it than the sun) is a
+            // planet with a moon; the best frame counts (in another a moon may be behind its planet).
+            var best = bodies.Select(f =>
+            {
+                var others = f.Bodies.Where(b => !b.Overlaps(sun)).ToList();
+                var planets = others.Where(p => others.Any(m => m != p && m.Area < p.Area && m.DistanceTo(p) < m.DistanceTo(sun)
+                    && m.DistanceTo(p) <= 2 * Math.Max(p.Width, p.Height))).ToList();
+                return (f.Frame, Others: others.Count, Planets: planets.Count);
+            }).MaxBy(f => f.Planets);
+            items.Add(new("planets with moons", "at least two planets, each with a smaller moon next to it", best.Planets >= 2,
+                F($"frame {best.Frame}: {best.Others} bod{(best.Others == 1 ? "y" : "ies")} apart from the sun, {best.Planets} with a moon")));
+
+            // The bodies move: between consecutive frames some body is 3 pixels or more from every body of the next.
+            var still = bodies.Zip(bodies.Skip(1), (a, b) => (a, b))
+                .Where(p => !p.a.Bodies.Skip(1).Any(x => p.b.Bodies.Skip(1).All(y => x.DistanceTo(y) >= 3)) || p.a.Bodies.Count < 2)
+                .Select(p => $"{p.a.Frame} to {p.b.Frame}").ToList();
+            items.Add(new("orbits", "the planets and moons move from frame to frame", still.Count == 0,
+                still.Count == 0 ? "the bodies move between frames 0, 90 and 300" : "nothing moved from frame " + string.Join(", ", still)));
+        }
+        // The grid: drawn pixels (by more than 12 in a channel: grid lines are often faint) outside every body.
+        var first = frames[0].Image;
+        int grid = 0;
+        for (int y = 0; y < first.Height; y++)
+            for (int x = 0; x < first.Width; x++)
+            {
+                int i = 4 * (y * first.Width + x);
+                if (Math.Abs(first.Pixels[i] - bg.R) > 12 || Math.Abs(first.Pixels[i + 1] - bg.G) > 12 || Math.Abs(first.Pixels[i + 2] - bg.B) > 12)
+                    if (!bodies[0].Bodies.Any(b => x >= b.MinX && x <= b.MaxX && y >= b.MinY && y <= b.MaxY)) grid++;
+            }
+        items.Add(new("grid", "a grid under the solar system (thin lines)", grid >= 2000, F($"{grid} px of thin lines in frame 0")));
+        return items;
+    }
+
+    /// <summary>
+    /// The solid bodies of a frame, largest first: areas of one colour (its top two bits per channel, so a moon of
+    /// another colour in front of its planet is a body of its own), not the clear colour, that survive a one-pixel
+    /// erosion (which removes the grid and the axes).
+    /// </summary>
+    static List<Blob> Bodies(RgbaImage image, (int R, int G, int B) bg)
+    {
+        static int Label(int r, int g, int b) => (r >> 6) << 4 | (g >> 6) << 2 | b >> 6;
+        var drawn = Drawn(bg);
+        var labels = new HashSet<int>();
+        for (int i = 0; i < image.Width * image.Height; i++)
+            if (drawn(image.Pixels[4 * i], image.Pixels[4 * i + 1], image.Pixels[4 * i + 2]))
+                labels.Add(Label(image.Pixels[4 * i], image.Pixels[4 * i + 1], image.Pixels[4 * i + 2]));
+        return labels.SelectMany(l => Blob.All(image, (r, g, b) => Label(r, g, b) == l && drawn(r, g, b), erode: 1))
+            .Where(b => b.Area >= 6).OrderByDescending(b => b.Area).ToList();
+    }
 }
 
 /// <summary>A connected area of pixels of one colour class: its bounding box, centre and pixel count.</summary>
@@ -183,12 +381,16 @@ public sealed class Blob
     public static Blob? Largest(RgbaImage image, Func<int, int, int, bool> colour, int erode) =>
         All(image, colour, erode).MaxBy(b => b.Area);
 
+    static readonly (int X, int Y)[] Four = [(-1, 0), (1, 0), (0, -1), (0, 1)];
+    static readonly (int X, int Y)[] Eight = [(-1, 0), (1, 0), (0, -1), (0, 1), (-1, -1), (1, -1), (-1, 1), (1, 1)];
+
     /// <summary>
     /// The 4-connected areas of pixels of <paramref name="colour"/> that survive an erosion by <paramref name="erode"/>
     /// pixels (which removes lines up to 2·erode pixels wide, such as the grid and the axes), each grown back by
-    /// the same amount and measured on the pixels of the colour.
+    /// the same amount and measured on the pixels of the colour. <paramref name="eightConnected"/> joins diagonal
+    /// neighbours too (a thin slanted edge is one area); with <paramref name="erode"/> 0 an area is its own pixels.
     /// </summary>
-    public static List<Blob> All(RgbaImage image, Func<int, int, int, bool> colour, int erode)
+    public static List<Blob> All(RgbaImage image, Func<int, int, int, bool> colour, int erode, bool eightConnected = false)
     {
         int w = image.Width, h = image.Height;
         var mask = new bool[w * h];
@@ -218,9 +420,13 @@ public sealed class Blob
             {
                 int i = stack.Pop(), x = i % w, y = i / w;
                 blob.Add(x, y);
-                foreach (int j in (ReadOnlySpan<int>)[x > 0 ? i - 1 : -1, x < w - 1 ? i + 1 : -1, y > 0 ? i - w : -1, y < h - 1 ? i + w : -1])
-                    if (j >= 0 && core[j] && !seen[j]) { seen[j] = true; stack.Push(j); }
+                foreach (var (dx, dy) in eightConnected ? Eight : Four)
+                {
+                    int nx = x + dx, ny = y + dy, j = ny * w + nx;
+                    if (nx >= 0 && nx < w && ny >= 0 && ny < h && core[j] && !seen[j]) { seen[j] = true; stack.Push(j); }
+                }
             }
+            if (erode == 0) { blobs.Add(blob); continue; }
             // Grow back over the eroded rim and count the colour's pixels there.
             var grown = new Blob();
             for (int y = Math.Max(0, blob.MinY - erode); y <= Math.Min(h - 1, blob.MaxY + erode); y++)

@@ -21,7 +21,7 @@ public class CheckAllCliTests
     }
 
     static string[] ResultLines(string stdout) =>
-        stdout.Split('\n').Select(l => l.TrimEnd('\r')).Where(l => l.StartsWith("PASS", StringComparison.Ordinal) || l.StartsWith("FAIL", StringComparison.Ordinal)).ToArray();
+        stdout.Split('\n').Select(l => l.TrimEnd('\r')).Where(l => Enum.GetValues<GameApplication.Grading.Outcome>().Any(o => l.StartsWith(GameApplication.Grading.Outcomes.Label(o) + " ", StringComparison.Ordinal))).ToArray();
 
     static (int ExitCode, string Stdout, string Stderr) Check(params string[] args)
     {
@@ -34,7 +34,7 @@ public class CheckAllCliTests
     public void InTreeStartersFailAsTheRealProgramWithRedirectedOutput()
     {
         string report = Folder("tools-cli-starters");
-        var result = Cli.Run("check", "polygon-modes", "culling", "--out", report);
+        var result = Cli.Run("check", "rotate", "box-demo", "--out", report);
         var lines = ResultLines(result.Stdout);
         Assert.Multiple(() =>
         {
@@ -59,10 +59,10 @@ public class CheckAllCliTests
         {
             Assert.That(code, Is.EqualTo(1), "vbo-cube has no implementation in it");
             Assert.That(lines, Has.Length.EqualTo(2));
-            Assert.That(lines[0], Does.StartWith("PASS  polygon-modes"), stdout + stderr);
-            Assert.That(lines[1], Does.StartWith("FAIL  vbo-cube").And.Contain("no class in Mixed is marked [Exercise(\"vbo-cube\")]"));
+            Assert.That(lines[0], Does.Match(@"^PASS +polygon-modes "), stdout + stderr);
+            Assert.That(lines[1], Does.Match(@"^NOT SUBMITTED +vbo-cube ").And.Contain("no class in Mixed is marked [Exercise(\"vbo-cube\")]"));
             Assert.That(stderr, Does.Contain("warning").And.Contain("[Exercise(\"tools-test-no-such-exercise\")]").And.Contain("no such exercise"));
-            Assert.That(stdout, Does.Contain("(Mixed.dll)"));
+            Assert.That(stdout, Does.Contain("passed (Mixed)"), "the student is named after the assembly when --student is not given");
         });
         Assert.That(File.ReadAllText(Path.Combine(report, "index.html")), Does.Contain("Mixed.Squares"));
     }

@@ -82,7 +82,7 @@ public class ClassRosterTests
             Assert.That(csv[0], Is.EqualTo("student,passed,polygon-modes,culling,problem"));
             Assert.That(csv[1], Is.EqualTo("alice,2,PASS,PASS,"));
             Assert.That(csv[2], Is.EqualTo("bob,1,PASS,FAIL,"));
-            Assert.That(csv[3], Is.EqualTo("carol,0,FAIL,FAIL,"));
+            Assert.That(csv[3], Is.EqualTo("carol,0,CRASHED,TIMED OUT,"), "a throw and a hang are told apart from a wrong picture");
             Assert.That(csv[4], Does.StartWith("dave,0,,,").And.Contain("no .dll"));
             Assert.That(result.Stdout, Does.Contain("1 of 4 students passed every exercise"));
         });
@@ -95,7 +95,8 @@ public class ClassRosterTests
             Assert.That(block, Does.Contain("polygon-modes").And.Contain("culling").And.Contain($"passed ({student})"), block);
         }
         string roster = File.ReadAllText(Path.Combine(outDir, "index.html"));
-        Assert.That(roster, Does.Contain("href=\"alice/index.html#culling\">PASS").And.Contain("href=\"bob/index.html#culling\">FAIL"));
+        Assert.That(roster, Does.Contain("href=\"alice/index.html#culling\">✓").And.Contain("href=\"bob/index.html#culling\">✗")
+            .And.Contain("data-outcome=\"TIMED OUT\""));
         string carol = File.ReadAllText(Path.Combine(outDir, "carol", "summary.csv"));
         Assert.That(carol, Does.Contain("forgot the squares").And.Contain("timed out"), "carol's report says what happened");
         foreach (var student in new[] { "alice", "bob", "carol" })

@@ -136,10 +136,10 @@ public class ExerciseCheckerTests
         var csv = File.ReadAllLines(Path.Combine(folder, "summary.csv"));
         Assert.That(csv, Is.EqualTo(new[]
         {
-            "exercise,section,student,result,matching,worst_delta,reason",
-            $"{Id},9.9.1,StudentAnswer,PASS,{results[0].MatchingFraction.ToString("0.000000", System.Globalization.CultureInfo.InvariantCulture)},{results[0].WorstDelta},",
-            $"{Id},9.9.1,WrongLight,FAIL,{results[1].MatchingFraction.ToString("0.000000", System.Globalization.CultureInfo.InvariantCulture)},{results[1].WorstDelta},",
-            $"{Id},9.9.1,Throwing,FAIL,,,\"{results[2].Failure}\"",
+            "exercise,section,student,class,result,judged,matching,worst_delta,detail",
+            $"{Id},9.9.1,test report,StudentAnswer,PASS,exact,{results[0].MatchingFraction.ToString("0.000000", System.Globalization.CultureInfo.InvariantCulture)},{results[0].WorstDelta},",
+            $"{Id},9.9.1,test report,WrongLight,FAIL,exact,{results[1].MatchingFraction.ToString("0.000000", System.Globalization.CultureInfo.InvariantCulture)},{results[1].WorstDelta},{GameApplication.Reports.Csv.Field(results[1].Describe())}",
+            $"{Id},9.9.1,test report,Throwing,CRASHED,exact,,,\"{results[2].Failure}\"",
         }));
         var diff = Png.Read(Path.Combine(folder, Id, "frame-0.diff.png"));
         var (x, y) = TestRender.NdcToPixel(LightX, 0, ExerciseChecker.Width, ExerciseChecker.Height);

@@ -47,7 +47,7 @@ public class GalleryAndDocsTests
             Position("What animated teaches.");
             Position("<b>Keys:</b> Space: pause");
             Position("<span class=exercise>exercise</span>");
-            foreach (var frame in new[] { 0, 30, 90 }) Position($"<img src=\"animated/frame-{frame}.png\" alt=\"frame {frame}\">");
+            foreach (var frame in new[] { 0, 30, 90 }) Position($"<img src=\"animated/frame-{frame}.png\" alt=\"frame {frame}\"");
             Position("href=\"../docs/chapters/1.4.md\"");
             Position("render failed: threw InvalidOperationException: oops");
             Position("1.5 Transformations And Matrices <small>(no chapter page yet)</small>");

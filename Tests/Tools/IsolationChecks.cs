@@ -23,14 +23,14 @@ public static class IsolationChecks
     internal static void AssertVerdicts((int ExitCode, string Stdout, string[] Csv) run)
     {
         Assert.That(run.ExitCode, Is.EqualTo(1), run.Stdout);
-        var rows = run.Csv.Skip(1).Select(l => l.Split(',', 7)).ToDictionary(f => f[0]);
+        var rows = run.Csv.Skip(1).Select(l => l.Split(',', 9)).ToDictionary(f => f[0]);
         Assert.Multiple(() =>
         {
-            foreach (var (id, passes, reason) in StudentAssemblies.MixedVerdicts)
+            foreach (var (id, outcome, reason) in StudentAssemblies.MixedVerdicts)
             {
                 Assert.That(rows.ContainsKey(id), Is.True, $"{id} is in the CSV");
                 if (!rows.TryGetValue(id, out var row)) continue;
-                Assert.That(row[3], Is.EqualTo(passes ? "PASS" : "FAIL"), $"{id}: {string.Join(',', row)}");
+                Assert.That(row[4], Is.EqualTo(GameApplication.Grading.Outcomes.Label(outcome)), $"{id}: {string.Join(',', row)}");
                 string line = run.Stdout.Split('\n').Single(l => l.Contains($"  {id} "));
                 Assert.That(line, Does.Contain(reason), id);
             }

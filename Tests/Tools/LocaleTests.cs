@@ -30,7 +30,7 @@ public class LocaleTests
             Assert.That(result.Frames[0].Diff!.Describe(), Does.Match(@"pixels differ \(\d+\.\d{3}%\)"));
             Assert.That(html, Does.Contain($"at most {ImageDiff.DefaultMaxFraction * 100:0.0}%".Replace(',', '.')).And.Not.Contain(",0 %"));
             Assert.That(html, Does.Contain(ExerciseResult.Percent(result.MatchingFraction)));
-            Assert.That(csv, Does.Match(@"WrongLight,FAIL,0\.\d{6},\d+,"));
+            Assert.That(csv, Does.Match(@"WrongLight,FAIL,exact,0\.\d{6},\d+,"));
         });
     }
 }

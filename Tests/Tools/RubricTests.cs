@@ -47,9 +47,17 @@ public class RubricTests
                 $"docs/exercises.md says how {exercise.Id} is judged");
     }
 
+    static void AssertFails(IReadOnlyList<RubricItem> items, string item) =>
+        Assert.That(items.Where(i => !i.Passed).Select(i => i.Name), Does.Contain(item), string.Join("; ", items.Select(i => $"{i.Name}: {i.Detail}")));
+
     [TestCase("matrix-stack")]
     [TestCase("parent-child")]
     [TestCase("ortho-aspect")]
+    [TestCase("polygon-modes")]
+    [TestCase("culling")]
+    [TestCase("polygon-smooth")]
+    [TestCase("solar-system")]
+    [TestCase("solar-system-custom")]
     public void TheReferencePassesItsRubricAndTheEmptyStarterFails(string id)
     {
         AssertPasses(Judge(id, GameApplication.SceneCatalog.Find(id).Create));
@@ -187,4 +195,205 @@ public class RubricTests
 
     [Test]
     public void OrthoAspectHeightOverWidthFailsAspect() => AssertFailsOnly(Judge("ortho-aspect", () => new OtherCube(wrongWay: true)), "aspect");
+
+    // ---- polygon-modes
+
+    /// <summary>Five squares in a column or a diamond ring, of other sizes, wound either way, in the book's order of modes.</summary>
+    public class FiveSquares(bool clockwise = false, int count = 5, bool noModes = false, bool diamonds = false) : Game
+    {
+        public override void Render()
+        {
+            (MaterialFace Face, PolygonMode Mode)[] modes =
+            [
+                (MaterialFace.Front, PolygonMode.Line), (MaterialFace.Back, PolygonMode.Point), (MaterialFace.FrontAndBack, PolygonMode.Fill),
+                (MaterialFace.Back, PolygonMode.Line), (MaterialFace.FrontAndBack, PolygonMode.Line),
+            ];
+            GL.Color3(1.0f, 0.9f, 0.2f);
+            for (int i = 0; i < count; i++)
+            {
+                if (!noModes) GL.PolygonMode(modes[i].Face, modes[i].Mode);
+                float x = diamonds ? 0.6f * MathF.Cos(i * 1.25f) : 0.3f * (i % 2) - 0.15f, y = diamonds ? 0.6f * MathF.Sin(i * 1.25f) : 0.8f - 0.38f * i;
+                float r = 0.08f + 0.02f * i;
+                var corners = diamonds
+                    ? new[] { (x + r, y), (x, y + r), (x - r, y), (x, y - r) }
+                    : [(x - r, y - r), (x + r, y - r), (x + r, y + r), (x - r, y + r)];
+                if (clockwise) Array.Reverse(corners);
+                GL.Begin(PrimitiveType.Polygon);
+                foreach (var (cx, cy) in corners) GL.Vertex3(cx, cy, 0.0f);
+                GL.End();
+            }
+            GL.PolygonMode(MaterialFace.FrontAndBack, PolygonMode.Fill);
+            GL.Color3(1.0f, 1.0f, 1.0f);
+        }
+    }
+
+    [Test]
+    public void PolygonModesSquaresInAColumnPass() => AssertPasses(Judge("polygon-modes", () => new FiveSquares()));
+
+    [Test]
+    public void PolygonModesClockwiseSquaresPass() => AssertPasses(Judge("polygon-modes", () => new FiveSquares(clockwise: true)));
+
+    [Test]
+    public void PolygonModesDiamondsPass() => AssertPasses(Judge("polygon-modes", () => new FiveSquares(diamonds: true)));
+
+    [Test]
+    public void PolygonModesFourSquaresFailFiveSquares() => AssertFails(Judge("polygon-modes", () => new FiveSquares(count: 4)), "five squares");
+
+    [Test]
+    public void PolygonModesWithoutModesFailModesInOrder() => AssertFailsOnly(Judge("polygon-modes", () => new FiveSquares(noModes: true)), "modes in order");
+
+    // ---- culling
+
+    /// <summary>A small orange counter-clockwise triangle up and to the right; optionally wound clockwise or with culling never enabled.</summary>
+    public class CulledTriangle(bool clockwise = false, bool cullingOn = true) : Game
+    {
+        bool frontClockwise;
+
+        public override void Update(float dTime)
+        {
+            if (Input.KeyPressed(Key.Space)) frontClockwise = !frontClockwise;
+        }
+
+        public override void Render()
+        {
+            if (cullingOn) GL.Enable(EnableCap.CullFace);
+            GL.FrontFace(frontClockwise ? FrontFaceDirection.Cw : FrontFaceDirection.Ccw);
+            GL.Color3(1.0f, 0.5f, 0.0f);
+            GL.Begin(PrimitiveType.Triangles);
+            var corners = new[] { (0.2f, 0.1f), (0.8f, 0.3f), (0.4f, 0.7f) };
+            if (clockwise) Array.Reverse(corners);
+            foreach (var (x, y) in corners) GL.Vertex3(x, y, 0.0f);
+            GL.End();
+            GL.FrontFace(FrontFaceDirection.Ccw);
+            GL.Disable(EnableCap.CullFace);
+            GL.Color3(1.0f, 1.0f, 1.0f);
+        }
+    }
+
+    [Test]
+    public void CullingAnotherTrianglePasses() => AssertPasses(Judge("culling", () => new CulledTriangle()));
+
+    [Test]
+    public void CullingWithoutCullFaceFailsCulled() => AssertFailsOnly(Judge("culling", () => new CulledTriangle(cullingOn: false)), "culled");
+
+    [Test]
+    public void CullingAClockwiseTriangleFailsTriangleShows() => AssertFails(Judge("culling", () => new CulledTriangle(clockwise: true)), "triangle shows");
+
+    // ---- polygon-smooth
+
+    /// <summary>Two green triangles of other shapes, low and high; optionally both on the left, or squares.</summary>
+    public class TwoTriangles(bool bothLeft = false, bool squares = false) : Game
+    {
+        public override void Render()
+        {
+            GL.Color3(0.2f, 0.9f, 0.3f);
+            GL.Disable(EnableCap.PolygonSmooth);
+            Shape(bothLeft ? -0.9f : -0.7f, -0.6f);
+            if (!GL.IsEnabled(EnableCap.PolygonSmooth)) GL.Enable(EnableCap.PolygonSmooth);
+            GL.Enable(EnableCap.Blend);
+            GL.BlendFunc(BlendingFactorSrc.SrcAlpha, BlendingFactorDest.OneMinusSrcAlpha);
+            Shape(bothLeft ? -0.4f : 0.3f, 0.1f);
+            GL.Disable(EnableCap.Blend);
+            GL.Disable(EnableCap.PolygonSmooth);
+            GL.Color3(1.0f, 1.0f, 1.0f);
+        }
+
+        void Shape(float x, float y)
+        {
+            GL.Begin(squares ? PrimitiveType.Quads : PrimitiveType.Triangles);
+            GL.Vertex3(x, y, 0.0f);
+            GL.Vertex3(x + 0.3f, y, 0.0f);
+            GL.Vertex3(x + 0.3f, y + 0.5f, 0.0f);
+            if (squares) GL.Vertex3(x, y + 0.5f, 0.0f);
+            GL.End();
+        }
+    }
+
+    [Test]
+    public void PolygonSmoothOtherTrianglesPass() => AssertPasses(Judge("polygon-smooth", () => new TwoTriangles()));
+
+    [Test]
+    public void PolygonSmoothBothOnTheLeftFailLeftAndRight() => AssertFailsOnly(Judge("polygon-smooth", () => new TwoTriangles(bothLeft: true)), "left and right");
+
+    [Test]
+    public void PolygonSmoothSquaresFailTwoTriangles() => AssertFailsOnly(Judge("polygon-smooth", () => new TwoTriangles(squares: true)), "two triangles");
+
+    // ---- solar-system
+
+    /// <summary>
+    /// A solar system of its own: an orange sun, three planets of other colours, sizes and speeds, a moon each, seen from
+    /// another camera over a grid drawn here. The mistakes: a sun that drifts, one planet only, nothing moving.
+    /// </summary>
+    public class OwnSolarSystem(bool sunDrifts = false, int planets = 3, bool still = false) : Game
+    {
+        float seconds;
+
+        public override void Initialize() => GL.Enable(EnableCap.DepthTest);
+
+        public override void Update(float dTime)
+        {
+            if (!still) seconds += dTime;
+        }
+
+        public override void Render()
+        {
+            GL.MatrixMode(MatrixMode.Projection);
+            GL.LoadIdentity();
+            var projection = OpenTK.Matrix4.CreatePerspectiveFieldOfView(MathF.PI / 4, Width / (float)Height, 0.1f, 100.0f);
+            GL.LoadMatrix(ref projection);
+            GL.MatrixMode(MatrixMode.Modelview);
+            var view = OpenTK.Matrix4.LookAt(new OpenTK.Vector3(0, 9, 12), OpenTK.Vector3.Zero, OpenTK.Vector3.UnitY);
+            GL.LoadMatrix(ref view);
+
+            GL.Color3(0.5f, 0.5f, 0.5f);
+            GL.Begin(PrimitiveType.Lines);
+            for (int i = -10; i <= 10; i++)
+            {
+                GL.Vertex3(i, 0.0f, -10.0f); GL.Vertex3(i, 0.0f, 10.0f);
+                GL.Vertex3(-10.0f, 0.0f, i); GL.Vertex3(10.0f, 0.0f, i);
+            }
+            GL.End();
+
+            GL.PushMatrix();
+            GL.Translate(sunDrifts ? seconds * 0.4f : 0.0f, 1.0f, 0.0f);
+            Body(1.2f, 1.0f, 0.55f, 0.1f);
+            (float Radius, float Speed, float Size, float R, float G, float B)[] orbits =
+                [(3.0f, 50.0f, 0.4f, 0.9f, 0.2f, 0.9f), (5.0f, 30.0f, 0.55f, 0.2f, 0.5f, 1.0f), (7.0f, 20.0f, 0.5f, 0.9f, 0.1f, 0.1f)];
+            foreach (var o in orbits.Take(planets))
+            {
+                GL.PushMatrix();
+                GL.Rotate(o.Speed * seconds + o.Radius * 40.0f, 0.0f, 1.0f, 0.0f);
+                GL.Translate(o.Radius, 0.0f, 0.0f);
+                Body(o.Size, o.R, o.G, o.B);
+                GL.Rotate(120.0f * seconds + 80.0f, 0.0f, 1.0f, 0.0f);
+                GL.Translate(o.Size * 2.2f, 0.0f, 0.0f);
+                Body(o.Size * 0.35f, 0.9f, 0.9f, 0.9f);
+                GL.PopMatrix();
+            }
+            GL.PopMatrix();
+            GL.Color3(1.0f, 1.0f, 1.0f);
+        }
+
+        static void Body(float size, float r, float g, float b)
+        {
+            GL.PushMatrix();
+            GL.Scale(size, size, size);
+            GL.Color3(r, g, b);
+            Primitives.DrawSphere(2);
+            GL.PopMatrix();
+        }
+    }
+
+    [TestCase("solar-system")]
+    [TestCase("solar-system-custom")]
+    public void SolarSystemOfItsOwnPasses(string id) => AssertPasses(Judge(id, () => new OwnSolarSystem()));
+
+    [Test]
+    public void SolarSystemADriftingSunFailsStationarySun() => AssertFailsOnly(Judge("solar-system", () => new OwnSolarSystem(sunDrifts: true)), "one stationary sun");
+
+    [Test]
+    public void SolarSystemOnePlanetFailsPlanetsWithMoons() => AssertFailsOnly(Judge("solar-system", () => new OwnSolarSystem(planets: 1)), "planets with moons");
+
+    [Test]
+    public void SolarSystemStandingStillFailsOrbits() => AssertFailsOnly(Judge("solar-system", () => new OwnSolarSystem(still: true)), "orbits");
 }

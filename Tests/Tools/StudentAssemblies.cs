@@ -149,15 +149,15 @@ public static class StudentAssemblies
         """;
 
     /// <summary>Exercise ids of <see cref="MixedSource"/> and the verdict each must get.</summary>
-    public static readonly (string Id, bool Passes, string Reason)[] MixedVerdicts =
+    public static readonly (string Id, GameApplication.Grading.Outcome Outcome, string Reason)[] MixedVerdicts =
     [
-        ("polygon-modes", true, ""),
-        ("culling", false, "matching"),
-        ("polygon-smooth", false, "stack overflow"),
-        ("rotate", false, "timed out"),
-        ("scale-quarter", false, "memory"),
-        ("box-demo", false, "exited with code 3"),
-        ("matrix-stack", false, "access violation"),
-        ("ortho-aspect", false, "threw ArgumentOutOfRangeException"),
+        ("polygon-modes", GameApplication.Grading.Outcome.Pass, ""),
+        ("culling", GameApplication.Grading.Outcome.Fail, "culled"),
+        ("polygon-smooth", GameApplication.Grading.Outcome.Crashed, "stack overflow"),
+        ("rotate", GameApplication.Grading.Outcome.TimedOut, "timed out"),
+        ("scale-quarter", GameApplication.Grading.Outcome.Crashed, "memory"),
+        ("box-demo", GameApplication.Grading.Outcome.Crashed, "exited with code 3"),
+        ("matrix-stack", GameApplication.Grading.Outcome.Crashed, "access violation"),
+        ("ortho-aspect", GameApplication.Grading.Outcome.Crashed, "threw ArgumentOutOfRangeException"),
     ];
 }
