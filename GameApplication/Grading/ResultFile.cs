@@ -21,7 +21,7 @@ public sealed record FrameSummary(int Frame, string? Student, string? Reference,
 public sealed record ExerciseSummary(string Id, string Section, string SectionTitle, string Title, string Prompt, string Keys, string StudentClass,
     Outcome Outcome, string Judged, string Detail, double? Matching, int? WorstDelta, IReadOnlyList<RubricItem>? Rubric, IReadOnlyList<FrameSummary> Frames)
 {
-    public bool Passed => Outcome == Outcome.Pass;
+    [JsonIgnore] public bool Passed => Outcome == Outcome.Pass;
 
     /// <summary>The exercise's verdict, from a result whose frames were written to <paramref name="frames"/>.</summary>
     public static ExerciseSummary Of(ExerciseResult r, IReadOnlyList<FrameSummary> frames) => new(
@@ -47,7 +47,7 @@ public sealed record StudentResult(string Format, int Version, string Student, s
     public static StudentResult Of(string student, string? assembly, string? problem, IReadOnlyList<ExerciseSummary> exercises) =>
         new(FormatName, CurrentVersion, student, assembly == null ? null : Path.GetFileName(assembly), problem, exercises);
 
-    public int Passed => Exercises.Count(e => e.Passed);
+    [JsonIgnore] public int Passed => Exercises.Count(e => e.Passed);
 
     static readonly JsonSerializerOptions Options = new()
     {
