@@ -1,5 +1,6 @@
 using GameApplication.Reports;
 using System.Globalization;
+using System.Runtime;
 using System.Net;
 using System.Text;
 using GameApplication.Cli;
@@ -89,6 +90,10 @@ public static class ClassRoster
             CheckReport.Prepare(studentOut);
             var result = CheckCommand.CheckOne(name, exercises, assembly, false, studentOut, references, limits, isolation, stdout, stderr, out _);
             stdout.WriteLine($"{result.Passed} of {result.Exercises.Count} passed ({name})");
+            // The student's frames (1.9 MB each, on the large-object heap, which is not compacted by itself) are garbage
+            // now: compact it once, so the next student reuses the memory instead of the heap growing with the class.
+            GCSettings.LargeObjectHeapCompactionMode = GCLargeObjectHeapCompactionMode.CompactOnce;
+            GC.Collect();
             return (result, stdout.ToString(), stderr.ToString());
         }
         catch (UserError e)
@@ -168,10 +173,11 @@ public static class ClassRoster
             .scroll{overflow-x:auto;max-width:100%}
             table.roster{border-collapse:separate;border-spacing:0;font-size:.85em}
             table.roster td,table.roster th{border:1px solid #ccc;border-width:0 1px 1px 0;padding:2px 3px;text-align:center;min-width:22px}
-            th.ex{writing-mode:vertical-rl;transform:rotate(180deg);font-weight:normal;height:11em;white-space:nowrap;text-align:left}
+            th.ex{writing-mode:vertical-rl;transform:rotate(180deg);font-weight:normal;height:15em;white-space:nowrap;text-align:left}
             .student{position:sticky;left:0;background:#fafafa;text-align:left;z-index:1;max-width:11em;overflow:hidden;text-overflow:ellipsis;white-space:nowrap}
             .passed{position:sticky;left:11.5em;background:#fafafa;z-index:1}
-            th.student,td.student{min-width:11em}
+            table.roster th.student,table.roster td.student{min-width:11em;text-align:left}
+            table.roster td.passed{min-width:3em}
             td.problem{text-align:left;color:#a00}
             table.roster a{color:inherit;text-decoration:none;display:block}
             .legend span{margin-right:1em;padding:0 .3em}

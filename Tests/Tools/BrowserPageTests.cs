@@ -120,11 +120,11 @@ public class BrowserPageTests
         {
             int rows = await page.Locator("tr.student-row").CountAsync();
             int complete = int.Parse(await page.InnerTextAsync("#complete"), CultureInfo.InvariantCulture);
-            int allPass = await page.EvaluateAsync<int>("() => [...document.querySelectorAll('tr.student-row')].filter(r => r.querySelectorAll('td.FAIL, td.problem').length === 0).length");
+            int allPass = await page.EvaluateAsync<int>("() => [...document.querySelectorAll('tr.student-row')].filter(r => r.querySelectorAll('td:not(.student):not(.passed):not(.pass)').length === 0).length");
             Assert.That(rows, Is.EqualTo(4), "one row per student, the one who handed in nothing too");
-            Assert.That(complete, Is.EqualTo(allPass), "the summary's 'passed every exercise' = rows with no FAIL");
+            Assert.That(complete, Is.EqualTo(allPass), "the summary's 'passed every exercise' = rows whose every cell is a pass");
             var passed = await page.EvaluateAsync<string[]>("() => [...document.querySelectorAll('td.passed')].map(t => t.textContent)");
-            var passCells = await page.EvaluateAsync<int[]>("() => [...document.querySelectorAll('tr.student-row')].map(r => r.querySelectorAll('td.PASS').length)");
+            var passCells = await page.EvaluateAsync<int[]>("() => [...document.querySelectorAll('tr.student-row')].map(r => r.querySelectorAll('td.pass').length)");
             Assert.That(passed, Is.EqualTo(passCells.Select(n => $"{n}/2").ToArray()), "each row's passed count = its PASS cells");
             return 0;
         }, hasImages: false); // the roster is a table of verdicts; its links lead to the reports' pictures
@@ -134,10 +134,54 @@ public class BrowserPageTests
             string summary = await page.InnerTextAsync("h1 + p");
             var m = Regex.Match(summary, @"^(\d+) of (\d+) exercise");
             int rows = await page.Locator("table.summary tr:has(td)").CountAsync();
-            int passRows = await page.Locator("table.summary td.PASS").CountAsync();
+            int passRows = await page.Locator("table.summary td.pass").CountAsync();
             Assert.That(int.Parse(m.Groups[2].Value, CultureInfo.InvariantCulture), Is.EqualTo(rows), "the summary's count of exercises = the table's rows");
             Assert.That(int.Parse(m.Groups[1].Value, CultureInfo.InvariantCulture), Is.EqualTo(passRows), "the summary's passes = the PASS rows");
+            Assert.That(await page.TitleAsync(), Is.EqualTo("alice"), "the report is titled with the student's name");
+            // Frames at 1:1; a click zooms, a second click zooms back; the slider uncovers the reference.
+            var frame = page.Locator("figure.compare img.over").First;
+            Assert.That(await frame.EvaluateAsync<double>("i => i.width"), Is.EqualTo(800), "a frame is shown at its own size");
+            await frame.ClickAsync();
+            Assert.That(await frame.EvaluateAsync<double>("i => i.width"), Is.EqualTo(1600), "a click zooms the frame");
+            await frame.ClickAsync();
+            Assert.That(await frame.EvaluateAsync<double>("i => i.width"), Is.EqualTo(800), "a second click zooms back");
+            await page.Locator("figure.compare input[type=range]").First.FillAsync("25");
+            Assert.That(await frame.EvaluateAsync<string>("i => getComputedStyle(i).clipPath"), Does.Contain("75%"), "the slider uncovers the reference's right three quarters");
             return 0;
         });
+    }
+
+    /// <summary>
+    /// A class's roster of all 31 exercises (merged from result files: nothing is rendered) fits a 1280-px screen: no
+    /// sideways scrolling, every outcome told apart, the names kept at the left when a narrower window scrolls.
+    /// </summary>
+    [Test]
+    public async Task TheRosterOfAllExercisesFits1280Pixels()
+    {
+        string artifacts = Folder("browser-roster-31"), outDir = Path.Combine(artifacts, "roster");
+        var outcomes = Enum.GetValues<GameApplication.Grading.Outcome>();
+        string[] students = ["alice", "bob", "Carolina Fernández-Whitaker", "dave"];
+        for (int s = 0; s < students.Length; s++)
+        {
+            var exercises = CheckCommand.Exercises.Select((e, i) => new GameApplication.Grading.ExerciseSummary(e.Id, e.Section, e.SectionTitle, e.Title, e.Teaches, e.Keys,
+                "Student.X", outcomes[(i + s) % outcomes.Length], "exact", "detail", null, null, null, [])).ToList();
+            string dir = Path.Combine(artifacts, students[s]);
+            Directory.CreateDirectory(dir);
+            GameApplication.Grading.StudentResult.Of(students[s], "X.dll", null, exercises).Write(dir);
+            File.WriteAllText(Path.Combine(dir, "index.html"), "<!doctype html>" + string.Concat(exercises.Select(e => $"<p id=\"{e.Id}\">")));
+        }
+        Assert.That(Cli.RunInProcess("check", "--merge", artifacts, "--out", outDir).ExitCode, Is.Zero);
+        await WithPage(Path.Combine(outDir, "index.html"), "roster-31", async page =>
+        {
+            int width = await page.EvaluateAsync<int>("() => document.documentElement.scrollWidth");
+            Assert.That(width, Is.LessThanOrEqualTo(1280), "the roster of 31 exercises does not scroll sideways at 1280 px");
+            var kinds = await page.EvaluateAsync<string[]>("() => [...new Set([...document.querySelectorAll('tr.student-row td[data-outcome]')].map(t => t.dataset.outcome))]");
+            Assert.That(kinds, Is.EquivalentTo(outcomes.Select(GameApplication.Grading.Outcomes.Label)), "every outcome shows as itself");
+            await page.SetViewportSizeAsync(700, 900);
+            await page.EvaluateAsync("() => document.querySelector('.scroll').scrollLeft = 400");
+            double left = await page.EvaluateAsync<double>("() => document.querySelector('tr.student-row td.student').getBoundingClientRect().left");
+            Assert.That(left, Is.LessThan(40), "the student's name stays at the left when the table scrolls");
+            return 0;
+        }, hasImages: false);
     }
 }
