@@ -26,41 +26,24 @@ public enum Outcome
 /// <summary>How an <see cref="Outcome"/> is written in pages, CSV, result files and on the console.</summary>
 public static class Outcomes
 {
-    /// <summary>"PASS", "FAIL", "CRASHED", "TIMED OUT", "NOT SUBMITTED", "UNCHANGED STARTER".</summary>
-    public static string Label(this Outcome outcome) => outcome switch
-    {
-        Outcome.Pass => "PASS",
-        Outcome.Fail => "FAIL",
-        Outcome.Crashed => "CRASHED",
-        Outcome.TimedOut => "TIMED OUT",
-        Outcome.NotSubmitted => "NOT SUBMITTED",
-        Outcome.UnchangedStarter => "UNCHANGED STARTER",
-        _ => throw new ArgumentOutOfRangeException(nameof(outcome)),
-    };
+    /// <summary>Each outcome's label, roster symbol and code, in the enum's order.</summary>
+    static readonly (string Label, string Short, string Code)[] Names =
+    [
+        ("PASS", "✓", "pass"), ("FAIL", "✗", "fail"), ("CRASHED", "!", "crashed"), ("TIMED OUT", "T", "timed-out"),
+        ("NOT SUBMITTED", "–", "not-submitted"), ("UNCHANGED STARTER", "S", "unchanged-starter"),
+    ];
 
-    /// <summary>The short form for a compact roster cell.</summary>
-    public static string Short(this Outcome outcome) => outcome switch
-    {
-        Outcome.Pass => "✓",
-        Outcome.Fail => "✗",
-        Outcome.Crashed => "!",
-        Outcome.TimedOut => "T",
-        Outcome.NotSubmitted => "–",
-        Outcome.UnchangedStarter => "S",
-        _ => throw new ArgumentOutOfRangeException(nameof(outcome)),
-    };
+    static (string Label, string Short, string Code) Of(Outcome outcome) =>
+        (int)outcome >= 0 && (int)outcome < Names.Length ? Names[(int)outcome] : throw new ArgumentOutOfRangeException(nameof(outcome));
+
+    /// <summary>"PASS", "FAIL", "CRASHED", "TIMED OUT", "NOT SUBMITTED", "UNCHANGED STARTER".</summary>
+    public static string Label(this Outcome outcome) => Of(outcome).Label;
+
+    /// <summary>The short form for a compact roster cell (the roster's legend spells them out).</summary>
+    public static string Short(this Outcome outcome) => Of(outcome).Short;
 
     /// <summary>A CSS class and a machine-readable code: "pass", "fail", "crashed", "timed-out", "not-submitted", "unchanged-starter".</summary>
-    public static string Code(this Outcome outcome) => outcome switch
-    {
-        Outcome.Pass => "pass",
-        Outcome.Fail => "fail",
-        Outcome.Crashed => "crashed",
-        Outcome.TimedOut => "timed-out",
-        Outcome.NotSubmitted => "not-submitted",
-        Outcome.UnchangedStarter => "unchanged-starter",
-        _ => throw new ArgumentOutOfRangeException(nameof(outcome)),
-    };
+    public static string Code(this Outcome outcome) => Of(outcome).Code;
 
     /// <summary>The student did something for this exercise (it ran, right or wrong, or it broke).</summary>
     public static bool Attempted(this Outcome outcome) => outcome is not (Outcome.NotSubmitted or Outcome.UnchangedStarter);
