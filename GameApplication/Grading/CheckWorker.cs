@@ -61,7 +61,7 @@ public static class CheckWorker
             Send(protocol, new WorkerMessage(WorkerMessage.Start, id, student.Name));
             if (student.Create == null)
             {
-                Send(protocol, new WorkerMessage(WorkerMessage.Result, id, student.Name, Failure: student.Problem, Kind: Outcome.NotSubmitted));
+                Send(protocol, new WorkerMessage(WorkerMessage.Result, id, student.Name, Failure: student.Problem, Kind: student.ProblemKind));
                 continue;
             }
             var frames = exercise.GoldenFrames.Distinct().Order().ToArray();

@@ -6,7 +6,9 @@ using System.Runtime.Loader;
 namespace GameApplication.Grading;
 
 /// <summary>A student's implementation of one exercise: a way to make it, or why there is none.</summary>
-public sealed record ExerciseImplementation(string Id, string Name, Func<Game>? Create, string? Problem);
+/// <param name="ProblemKind">What <paramref name="Problem"/> counts as: <see cref="Outcome.NotSubmitted"/> when no class is
+/// marked, <see cref="Outcome.Fail"/> when the marked class cannot be used (several, not a Game, no constructor).</param>
+public sealed record ExerciseImplementation(string Id, string Name, Func<Game>? Create, string? Problem, Outcome ProblemKind = Outcome.Fail);
 
 /// <summary>
 /// Finds the <see cref="ExerciseAttribute"/>-marked <see cref="Game"/> classes of an assembly: the in-tree
@@ -43,7 +45,7 @@ public sealed class ExerciseDiscovery
     {
         string where = Assembly.GetName().Name ?? Assembly.Location;
         if (!byId.TryGetValue(id, out var types))
-            return new(id, where, null, $"no class in {where} is marked [Exercise(\"{id}\")]");
+            return new(id, where, null, $"no class in {where} is marked [Exercise(\"{id}\")]", Outcome.NotSubmitted);
         if (types.Count > 1)
             return new(id, where, null, $"several classes in {where} are marked [Exercise(\"{id}\")]: {string.Join(", ", types.Select(t => t.FullName))}");
         var type = types[0];
