@@ -4,6 +4,8 @@ using System.Globalization;
 using System.Net;
 using System.Text;
 using GameFramework.Imaging;
+using GameHosting.Imaging;
+using GameHosting;
 
 namespace GameApplication.Grading;
 
@@ -57,7 +59,7 @@ public static class CheckReport
     {
         if (image == null) return null;
         string relative = $"{id}/frame-{frame}.{kind}.png";
-        GameFramework.Imaging.Png.Write(Path.Combine(folder, id, $"frame-{frame}.{kind}.png"), image);
+        PngWriter.Write(Path.Combine(folder, id, $"frame-{frame}.{kind}.png"), image);
         return relative;
     }
 
