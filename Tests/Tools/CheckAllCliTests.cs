@@ -40,7 +40,7 @@ public class CheckAllCliTests
         {
             Assert.That(result.ExitCode, Is.EqualTo(1), result.Stderr);
             Assert.That(lines, Has.Length.EqualTo(2), result.Stdout);
-            Assert.That(lines, Has.All.StartWith("FAIL").And.All.Contain(StarterFingerprint.UnchangedReason), result.Stdout);
+            Assert.That(lines, Has.All.StartWith("UNCHANGED STARTER ").And.All.Contain(StarterFingerprint.UnchangedReason), result.Stdout);
             Assert.That(result.Stdout, Does.Contain("0 of 2 passed (the in-tree starters)"));
             Assert.That(result.Stdout, Does.Not.Contain("\r"), "redirected output has no progress bar");
             Assert.That(File.Exists(Path.Combine(report, "index.html")), Is.True);

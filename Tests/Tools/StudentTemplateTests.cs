@@ -113,18 +113,20 @@ public class StudentTemplateTests
         string dll = BuildCopy();
         string report = Path.Combine(TestContext.CurrentContext.WorkDirectory, "student-template-report");
         var result = Cli.Run("check", "--all", "--assembly", dll, "--out", report);
-        var lines = result.Stdout.Split('\n').Where(l => l.StartsWith("PASS", StringComparison.Ordinal) || l.StartsWith("FAIL", StringComparison.Ordinal)).ToList();
+        // "UNCHANGED STARTER  culling  unchanged from the starter …": the outcome, the id, the detail.
+        var lines = result.Stdout.Split('\n').Select(l => System.Text.RegularExpressions.Regex.Match(l, "^(?<outcome>[A-Z]+(?: [A-Z]+)?) +(?<id>[a-z0-9-]+) +(?<detail>.*)$"))
+            .Where(m => m.Success && Enum.GetValues<Outcome>().Any(o => o.Label() == m.Groups["outcome"].Value)).ToList();
         var exercises = CheckCommand.Exercises.Select(e => e.Id).ToList();
         Assert.Multiple(() =>
         {
             Assert.That(result.ExitCode, Is.EqualTo(1), result.Stderr);
             Assert.That(lines, Has.Count.EqualTo(exercises.Count), result.Stdout);
             foreach (var id in exercises.Where(id => id != "polygon-modes"))
-                Assert.That(lines.SingleOrDefault(l => l.Split(' ', StringSplitOptions.RemoveEmptyEntries)[1] == id),
-                    Does.StartWith("FAIL").And.Contain(StarterFingerprint.UnchangedReason), $"{id} is the untouched starter");
-            var changed = lines.Single(l => l.Split(' ', StringSplitOptions.RemoveEmptyEntries)[1] == "polygon-modes");
-            Assert.That(changed, Does.StartWith("FAIL").And.Not.Contain(StarterFingerprint.UnchangedReason).And.Contain("matching"),
-                "one added line makes the starter the student's: it is rendered and judged by its picture");
+                Assert.That(lines.SingleOrDefault(m => m.Groups["id"].Value == id)?.Value,
+                    Does.StartWith("UNCHANGED STARTER ").And.Contain(StarterFingerprint.UnchangedReason), $"{id} is the untouched starter");
+            var changed = lines.Single(m => m.Groups["id"].Value == "polygon-modes").Value;
+            Assert.That(changed, Does.StartWith("FAIL ").And.Not.Contain(StarterFingerprint.UnchangedReason).And.Contain("rubric"),
+                "one added line makes the starter the student's: it is rendered and judged by its picture (polygon-modes by its rubric)");
         });
     }
 
