@@ -2,6 +2,7 @@ using System.CommandLine;
 using System.Reflection;
 using GameApplication.Grading;
 using GameFramework;
+using GradingWorker;
 using GameHosting;
 using GameApplication.Reports;
 
@@ -40,11 +41,11 @@ public static class CheckCommand
         var student = new Option<string?>("--student") { Description = "The student's name, the report's title and the result's (default: the assembly's name)." };
         var gradescope = new Option<string?>("--gradescope") { Description = "Also write Gradescope's results.json to FILE (e.g. /autograder/results/results.json)." };
         var junit = new Option<string?>("--junit") { Description = "Also write the result as JUnit XML to FILE." };
+        var noSandbox = new Option<bool>("--no-sandbox") { Description = "Run the students' code without the bubblewrap sandbox (with your rights; see docs/exercises.md)." };
         var command = new Command("check", "Check exercises: render the student's scene offscreen, in a process of its own, at the reference's golden frames and compare.")
-            { ids, all, assembly, reference, outDir, timeout, memory, isolation, classDir, merge, student, gradescope, junit };
+            { ids, all, assembly, reference, outDir, timeout, memory, isolation, noSandbox, classDir, merge, student, gradescope, junit };
         command.SetAction(r =>
         {
-            var limits = new IsolationLimits(TimeSpan.FromSeconds(r.GetValue(timeout)), r.GetValue(memory));
             var (stdout, stderr) = (r.InvocationConfiguration.Output, r.InvocationConfiguration.Error);
             bool single = r.GetValue(student) != null || r.GetValue(gradescope) != null || r.GetValue(junit) != null;
             if (r.GetValue(merge) is { } results)
@@ -53,6 +54,7 @@ public static class CheckCommand
                     throw new UserError("--merge builds the roster from result files alone; it takes only --out");
                 return ClassRoster.Merge(results, r.GetValue(outDir)!, stdout);
             }
+            var limits = Limits(r.GetValue(timeout), r.GetValue(memory), r.GetValue(noSandbox) || r.GetValue(reference), stderr);
             if (r.GetValue(classDir) is { } students)
             {
                 if (single) throw new UserError("--student, --gradescope and --junit are for one student; --class names each by their folder and writes junit.xml itself");
@@ -63,6 +65,13 @@ public static class CheckCommand
                 stdout, stderr, r.GetValue(student), r.GetValue(gradescope), r.GetValue(junit));
         });
         return command;
+    }
+
+    /// <summary>The limits asked for; sandboxed unless told not to or the sandbox cannot run here (said in one line).</summary>
+    static IsolationLimits Limits(double timeout, int memory, bool noSandbox, TextWriter stderr)
+    {
+        if (!noSandbox && Sandbox.Unavailable is { } why) stderr.WriteLine(Sandbox.Warning(why));
+        return new(TimeSpan.FromSeconds(timeout), memory, Unsandboxed: noSandbox || Sandbox.Unavailable != null);
     }
 
     /// <summary>The exercises of the catalogue, in book order.</summary>
@@ -114,8 +123,9 @@ public static class CheckCommand
     /// exercise's frames are written as it is judged and only its summary is kept, so the student's images are released
     /// one exercise at a time.
     /// </summary>
+    /// <param name="alone">The assembly lies among other students' (see <see cref="Sandbox.Worker"/>).</param>
     internal static StudentResult CheckOne(string who, IReadOnlyList<SceneInfo> exercises, string? assemblyPath, bool reference, string outDir,
-        References references, IsolationLimits limits, Isolation isolation, TextWriter stdout, TextWriter stderr, out string page)
+        References references, IsolationLimits limits, Isolation isolation, TextWriter stdout, TextWriter stderr, out string page, bool alone = false)
     {
         var results = new List<ExerciseSummary>();
         var strays = new List<string>();
@@ -148,11 +158,11 @@ public static class CheckCommand
                     progress.Step(FormatLine(starter.Outcome, exercise.Id, starter.Describe(), idWidth));
                 }
                 var toRender = exercises.Where(e => !unchanged.ContainsKey(e.Id)).ToList();
-                var students = new StudentProcesses(assemblyPath, limits, isolation);
+                var students = new StudentProcesses(assemblyPath, limits, isolation, alone);
                 if (toRender.Count > 0)
                 {
                     progress.Working(toRender[0].Id);
-                    students.Run([.. toRender.Select(e => e.Id)], outcome =>
+                    students.Run(toRender, outcome =>
                     {
                         var exercise = toRender.First(e => e.Id == outcome.Id);
                         Done(exercise, outcome.StudentName.Length > 0 ? outcome.StudentName : StudentLabel(assemblyPath), outcome.Render);
@@ -164,6 +174,8 @@ public static class CheckCommand
                     IEnumerable<string> marked = toRender.Count > 0 ? students.MarkedIds : StarterFingerprint.Of(assemblyPath).Keys;
                     strays.AddRange(marked.Where(id => !Exercises.Any(e => e.Id == id)).Order(StringComparer.Ordinal));
                 }
+                // What the student's code printed (its first KBs), beside the report: read, never run.
+                if (students.Output.Length > 0) AtomicFile.WriteAllText(Path.Combine(outDir, CheckReport.OutputFile), students.Output);
             }
         }
         foreach (var stray in strays)

@@ -1,3 +1,4 @@
+using GradingWorker;
 using System.CommandLine;
 using GameApplication.Grading;
 

@@ -23,6 +23,9 @@ namespace GameApplication.Grading;
 /// </remarks>
 public static class CheckReport
 {
+    /// <summary>The start of what the student's code printed, beside the report.</summary>
+    public const string OutputFile = "student-output.txt";
+
     const string Style = """
         body{max-width:1660px}
         table.summary{margin-bottom:2em}
@@ -144,7 +147,7 @@ public static class CheckReport
     {
         try
         {
-            foreach (var name in new[] { "index.html", "summary.csv", StudentResult.FileName })
+            foreach (var name in new[] { "index.html", "summary.csv", OutputFile, StudentResult.FileName })
                 File.Delete(Path.Combine(folder, name));
             if (!Directory.Exists(folder)) return;
             foreach (var sub in Directory.GetDirectories(folder))
