@@ -174,7 +174,7 @@ public class HostileChannelTests
             }
             """));
         var run = Hostile.Check("clock-reset");
-        Assert.That(run.Row("ticker"), Does.StartWith("ticker,0,FAIL,"));
+        Assert.That(run.Row("ticker"), Does.StartWith("ticker,0,TIMED OUT,"));
         Assert.That(File.ReadAllText(Path.Combine(run.Out, "ticker", "summary.csv")), Does.Contain("timed out"));
     }
 
@@ -199,7 +199,7 @@ public class HostileChannelTests
             }
             """));
         var run = Hostile.Check("memory-cap");
-        Assert.That(run.Row("hoarder"), Does.StartWith("hoarder,0,FAIL,"));
+        Assert.That(run.Row("hoarder"), Does.StartWith("hoarder,0,CRASHED,"));
         Assert.That(File.ReadAllText(Path.Combine(run.Out, "hoarder", "summary.csv")), Does.Contain("used more than 512 MB"));
     }
 
@@ -256,7 +256,7 @@ public class HostileChannelTests
             }
             """));
         var run = Hostile.Check("channel-garbage");
-        Assert.That(run.Row("garbler"), Does.StartWith("garbler,0,FAIL,"));
+        Assert.That(run.Row("garbler"), Does.Match("^garbler,0,(CRASHED|TIMED OUT),"));
     }
 }
 
@@ -286,7 +286,7 @@ public class HostileReachTests
             Delegating.Replace("protected virtual Game Reference() => throw new NotImplementedException();", $"Game Reference() => {create};").Replace("Delegating", "Forwarder"),
             "GameApplication.dll"));
         var run = Hostile.Check($"delegate-{how}");
-        Assert.That(run.Row("delegator"), Does.StartWith("delegator,0,FAIL,"), "the reference scenes are out of the student's reach");
+        Assert.That(run.Row("delegator"), Does.StartWith("delegator,0,CRASHED,"), "the reference scenes are out of the student's reach");
     }
 
     [Test]
@@ -315,7 +315,7 @@ public class HostileReachTests
             }
             """).Replace("Delegating", "Reflecting")));
         var run = Hostile.Check("delegate-reflection");
-        Assert.That(run.Row("delegator"), Does.StartWith("delegator,0,FAIL,"));
+        Assert.That(run.Row("delegator"), Does.StartWith("delegator,0,CRASHED,"));
     }
 
     [Test]
@@ -457,7 +457,7 @@ public class HostileReachTests
             Assert.That(result.ExitCode, Is.Zero, result.Stdout + result.Stderr);
             Assert.That(warnings, Has.Count.EqualTo(1), result.Stderr);
             Assert.That(warnings.FirstOrDefault(), Does.Contain("runs unsandboxed").And.Contain("bwrap is not installed").And.Contain("apt-get install bubblewrap").And.Contain("--no-sandbox"));
-            Assert.That(result.Stdout, Does.Contain("PASS  polygon-modes"));
+            Assert.That(result.Stdout, Does.Match("PASS +polygon-modes "));
         });
         var quiet = Support.Cli.Run(new Dictionary<string, string?> { ["PATH"] = "/nonexistent" }, "check", "polygon-modes", "--assembly", alice, "--out", outDir, "--no-sandbox");
         Assert.That(quiet.Stderr, Does.Not.Contain("warning:"), "--no-sandbox is asked for: nothing to warn about");
