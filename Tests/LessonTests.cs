@@ -19,15 +19,12 @@ namespace Tests;
 /// </summary>
 public class LessonTests
 {
-    /// <summary>No lesson may ask for less: the golden tolerance (0.1% of the pixels) would call such pictures equal.</summary>
-    public const double LeastMinFraction = ImageDiff.DefaultMaxFraction;
-
     /// <summary>
-    /// Byte-identical pairs known to be wrong and being fixed in their chapters: listed so the test holds for
-    /// everything else, and it fails when one of them is fixed, so the entry is struck off. (None left: the
-    /// 1.8 sorted scenes and the 1.10 halfspace scene now show their lessons.)
+    /// No lesson may ask for less (a share of the drawn pixels differing visibly): more than the golden tolerance,
+    /// <see cref="GoldenComparer.DrawnFraction"/> of the drawn pixels at 2 levels, so two pictures that pass as one golden
+    /// cannot pass as a difference. Two scenes of a section that differ less look alike.
     /// </summary>
-    static readonly HashSet<(string, string)> PendingFixes = [];
+    public const double LeastMinFraction = 0.005;
 
     static readonly Dictionary<(string Id, int Frame), RgbaImage> Frames = [];
     static readonly Lock FramesLock = new();
@@ -59,11 +56,53 @@ public class LessonTests
     [TestCaseSource(nameof(DifferenceCases))]
     public void LessonPicturesDiffer(string sceneId, int frame, string otherId, int otherFrame, string why, double minFraction)
     {
-        Assert.That(minFraction, Is.GreaterThan(LeastMinFraction), $"{sceneId}: MustDiffer asks for less than the golden tolerance");
-        var diff = ImageDiff.Compare(FrameOf(otherId, otherFrame), FrameOf(sceneId, frame));
-        Assert.That(diff.SizeMismatch, Is.Null, $"{sceneId} frame {frame} vs {otherId} frame {otherFrame}: {diff.SizeMismatch}");
-        Assert.That(diff.Fraction, Is.GreaterThanOrEqualTo(minFraction),
-            $"{sceneId} frame {frame} must differ from {otherId} frame {otherFrame} ({why}), but only {diff.DifferingPixels} of {diff.TotalPixels} pixels differ ({diff.Fraction.ToString("P3", CultureInfo.InvariantCulture)}, at least {minFraction.ToString("P2", CultureInfo.InvariantCulture)} needed)");
+        Assert.That(minFraction, Is.GreaterThanOrEqualTo(LeastMinFraction), $"{sceneId}: MustDiffer asks for less than {LeastMinFraction:P1} of the drawn pixels, which the golden tolerance could call equal");
+        var (other, mine) = (FrameOf(otherId, otherFrame), FrameOf(sceneId, frame));
+        Assert.That(ImageDiff.Compare(other, mine).SizeMismatch, Is.Null, $"{sceneId} frame {frame} vs {otherId} frame {otherFrame}: sizes differ");
+        var diff = Visible.Difference(other, mine);
+        Assert.That(diff.Share, Is.GreaterThanOrEqualTo(minFraction),
+            $"{sceneId} frame {frame} must differ visibly from {otherId} frame {otherFrame} ({why}), but only {diff.Differing} of the {diff.Drawn} drawn pixels differ by {Visible.Levels} levels or more ({diff.Share.ToString("P3", CultureInfo.InvariantCulture)}, at least {minFraction.ToString("P2", CultureInfo.InvariantCulture)} needed)");
+    }
+
+    /// <summary>Scenes joined by SameAs (directly or through a third) are one family of intended twins.</summary>
+    static Func<string, string> Families()
+    {
+        var family = SceneCatalog.All.ToDictionary(s => s.Id, s => s.Id);
+        string Root(string id) => family[id] == id ? id : family[id] = Root(family[id]);
+        foreach (var scene in SceneCatalog.All)
+            if (scene.SameAs is { } twin && family.ContainsKey(twin.OtherId)) family[Root(scene.Id)] = Root(twin.OtherId);
+        return Root;
+    }
+
+    public static IEnumerable<TestCaseData> SectionCases() =>
+        from section in SceneCatalog.All.GroupBy(s => s.Section)
+        where section.Count() > 1
+        select new TestCaseData(section.Key).SetName($"LookDifferent(section {section.Key})");
+
+    /// <summary>
+    /// Two scenes of one section are two lessons: a student must see them differ. A pair whose goldens differ in
+    /// fewer visible pixels than a MustDiffer asks for fails, unless SameAs says they are twins on purpose.
+    /// </summary>
+    [TestCaseSource(nameof(SectionCases))]
+    public void ScenesOfASectionLookDifferent(string section)
+    {
+        var root = Families();
+        var frames = (from scene in SceneCatalog.All
+                      where scene.Section == section
+                      from frame in scene.GoldenFrames
+                      select (scene.Id, Frame: frame)).ToList();
+        var alike = new List<string>();
+        foreach (var pair in from a in frames
+                             from b in frames
+                             where string.CompareOrdinal(a.Id, b.Id) < 0 && root(a.Id) != root(b.Id)
+                             group (a.Frame, b.Frame) by (A: a.Id, B: b.Id))
+        {
+            // The two scenes look alike when no golden frame of one differs visibly from any golden frame of the other.
+            var (share, frameA, frameB) = pair.Select(f => (Visible.Difference(FrameOf(pair.Key.A, f.Item1), FrameOf(pair.Key.B, f.Item2)).Share, f.Item1, f.Item2)).Max();
+            if (share < LeastMinFraction)
+                alike.Add($"{pair.Key.A} vs {pair.Key.B}: at most {share.ToString("P3", CultureInfo.InvariantCulture)} of the drawn pixels differ visibly (frame {frameA} vs frame {frameB})");
+        }
+        Assert.That(alike, Is.Empty, $"scenes of {section} a student cannot tell apart (make each lesson show, or declare SameAs):" + Environment.NewLine + string.Join(Environment.NewLine, alike));
     }
 
     [Test]
@@ -102,14 +141,9 @@ public class LessonTests
     [Test]
     public void EveryByteIdenticalPairOfScenesIsAnIntendedTwin()
     {
-        // Scenes joined by SameAs (directly or through a third) are one family of intended twins.
-        var family = SceneCatalog.All.ToDictionary(s => s.Id, s => s.Id);
-        string Root(string id) => family[id] == id ? id : family[id] = Root(family[id]);
-        foreach (var scene in SceneCatalog.All)
-            if (scene.SameAs is { } twin && family.ContainsKey(twin.OtherId)) family[Root(scene.Id)] = Root(twin.OtherId);
+        var Root = Families();
 
         var unexplained = new List<string>();
-        var pendingSeen = new HashSet<(string, string)>();
         foreach (var group in GoldenHashes().GroupBy(g => g.Hash))
         {
             var members = group.ToList();
@@ -118,14 +152,9 @@ public class LessonTests
                 {
                     var (a, b) = (members[i], members[j]);
                     if (a.Id == b.Id || Root(a.Id) == Root(b.Id)) continue;
-                    if (PendingFixes.Contains((a.Id, b.Id)) || PendingFixes.Contains((b.Id, a.Id)))
-                        pendingSeen.Add(PendingFixes.Contains((a.Id, b.Id)) ? (a.Id, b.Id) : (b.Id, a.Id));
-                    else
-                        unexplained.Add($"{a.Id} frame {a.Frame} = {b.Id} frame {b.Frame}");
+                    unexplained.Add($"{a.Id} frame {a.Frame} = {b.Id} frame {b.Frame}");
                 }
         }
-        foreach (var (a, b) in PendingFixes.Except(pendingSeen))
-            unexplained.Add($"{a} and {b} are no longer byte-identical: strike them off {nameof(PendingFixes)}");
         Assert.That(unexplained, Is.Empty,
             "byte-identical goldens of two scenes that no SameAs entry explains (make the lesson show, or say in the catalogue why they are twins):"
             + Environment.NewLine + string.Join(Environment.NewLine, unexplained));

@@ -3,7 +3,7 @@ using GameFramework.Imaging;
 using Tests.Support;
 using GameHosting.Imaging;
 
-namespace Tests.Framework;
+namespace Tests.Window;
 
 /// <summary>The real window (GLX under X) must show the same frame as the offscreen host.</summary>
 public class WindowTests
