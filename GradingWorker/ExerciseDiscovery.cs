@@ -11,7 +11,9 @@ namespace GradingWorker;
 public sealed class SubmissionError(string message) : Exception(message);
 
 /// <summary>A student's implementation of one exercise: a way to make it, or why there is none.</summary>
-public sealed record ExerciseImplementation(string Id, string Name, Func<Game>? Create, string? Problem);
+/// <param name="ProblemKind">What <paramref name="Problem"/> counts as (<see cref="FailureKinds"/>): not submitted when no class
+/// is marked, a failure when the marked class cannot be used (several, not a Game, no constructor).</param>
+public sealed record ExerciseImplementation(string Id, string Name, Func<Game>? Create, string? Problem, string ProblemKind = FailureKinds.Fail);
 
 /// <summary>
 /// Finds the <see cref="ExerciseAttribute"/>-marked <see cref="Game"/> classes of a student's assembly built against
@@ -48,7 +50,7 @@ public sealed class ExerciseDiscovery
     {
         string where = Assembly.GetName().Name ?? Assembly.Location;
         if (!byId.TryGetValue(id, out var types))
-            return new(id, where, null, $"no class in {where} is marked [Exercise(\"{id}\")]");
+            return new(id, where, null, $"no class in {where} is marked [Exercise(\"{id}\")]", FailureKinds.NotSubmitted);
         if (types.Count > 1)
             return new(id, where, null, $"several classes in {where} are marked [Exercise(\"{id}\")]: {string.Join(", ", types.Select(t => t.FullName))}");
         var type = types[0];

@@ -24,6 +24,13 @@ public static class Failures
         return $"threw {e.GetType().Name}: {MessageText.OneLine(e.Message)}{located}";
     }
 
+    /// <summary>An OpenGL error the scene left: it ran, wrongly (a FAIL, not a crash).</summary>
+    public static bool IsGLError(Exception e)
+    {
+        while (e is TargetInvocationException or TypeInitializationException && e.InnerException != null) e = e.InnerException;
+        return e is GLErrorException;
+    }
+
     static string? Locate(Exception e, Assembly? code)
     {
         foreach (var frame in new StackTrace(e, fNeedFileInfo: true).GetFrames())

@@ -76,7 +76,7 @@ public static class Worker
             channel.Send(new(Events.Start, exercise.Id, student.Name));
             if (student.Create == null)
             {
-                channel.Send(new(Events.Result, exercise.Id, student.Name, Failure: student.Problem));
+                channel.Send(new(Events.Result, exercise.Id, student.Name, Failure: student.Problem, Kind: student.ProblemKind));
                 continue;
             }
             try
@@ -87,7 +87,7 @@ public static class Worker
             }
             catch (Exception e)
             {
-                channel.Send(new(Events.Result, exercise.Id, student.Name, Failure: Failures.Explain(e, assembly)));
+                channel.Send(new(Events.Result, exercise.Id, student.Name, Failure: Failures.Explain(e, assembly), Kind: Failures.IsGLError(e) ? FailureKinds.Fail : null));
                 // What a failed scene leaves behind (a half-initialised manager, a thread it started) must not reach
                 // the next exercise: the grader starts a fresh process for the rest.
                 return 0;

@@ -124,6 +124,7 @@ public sealed class StudentProcesses(string? assemblyPath, IsolationLimits limit
         var phase = Phase.Starting;
         SceneInfo? current = null;
         string? currentStudent = null, killedBecause = null;
+        bool timedOut = false;
         var frames = new Dictionary<int, RgbaImage>();
         bool channelEnded = false;
         // The clock is restarted only by an exercise's start, which comes once per exercise, in the job's order: no
@@ -177,6 +178,7 @@ public sealed class StudentProcesses(string? assemblyPath, IsolationLimits limit
                 }
                 if (clock.Elapsed > deadline)
                 {
+                    timedOut = true;
                     killedBecause = current != null
                         ? $"timed out: no result after {Seconds(limits.Timeout)} s (a loop that never ends in Initialize, Update or Render?)"
                         : $"timed out: the student's code did not start within {Seconds(deadline)} s (a static constructor or module initializer that never ends?)";
@@ -211,7 +213,7 @@ public sealed class StudentProcesses(string? assemblyPath, IsolationLimits limit
         string reason;
         lock (stderrKept) reason = killedBecause ?? CrashReason(process.ExitCode, stderrKept.ToString());
         WaitIfInterrupted(process.ExitCode);
-        done(new(victim.Id, currentStudent ?? "", new(null, reason)));
+        done(new(victim.Id, currentStudent ?? "", new(null, reason, timedOut ? Outcome.TimedOut : Outcome.Crashed)));
 
         void Handle(WorkerMessage message)
         {
@@ -242,7 +244,14 @@ public sealed class StudentProcesses(string? assemblyPath, IsolationLimits limit
                     if (message.Failure == null && wanted.FirstOrDefault(f => !frames.ContainsKey(f), -1) is var missing and >= 0)
                         throw new ProtocolViolation($"the result of {current.Id} came without frame {missing}");
                     var outcome = message.Failure != null
-                        ? new ExerciseChecker.RenderOutcome(null, OneLine(message.Failure))
+                        ? new ExerciseChecker.RenderOutcome(null, OneLine(message.Failure), message.Kind switch
+                        {
+                            // What the worker says a failure counts as (it cannot make one a PASS): no class marked, or a
+                            // class that ran and was wrong (an OpenGL error) or cannot be used; anything else is a crash.
+                            FailureKinds.NotSubmitted => Outcome.NotSubmitted,
+                            FailureKinds.Fail => Outcome.Fail,
+                            _ => Outcome.Crashed,
+                        })
                         : new ExerciseChecker.RenderOutcome([.. wanted.Select(f => (f, frames[f]))], null);
                     done(new(current.Id, currentStudent ?? "", outcome));
                     (current, currentStudent, phase) = (null, null, Phase.Between);
