@@ -117,10 +117,12 @@ public sealed class MainGameWindow : GameWindow
         return window;
     }
 
-    /// <summary>Opens the window; fails with an <see cref="EnvironmentError"/> when there is no X display.</summary>
+    /// <summary>Opens the window; fails with an <see cref="EnvironmentError"/> when there is no display (Linux: no X display).</summary>
     public static MainGameWindow Open(SceneInfo scene)
     {
-        if (string.IsNullOrEmpty(Environment.GetEnvironmentVariable("DISPLAY")))
+        // Linux windows are X11 windows; Windows always has its desktop.
+        bool x11 = OperatingSystem.IsLinux();
+        if (x11 && string.IsNullOrEmpty(Environment.GetEnvironmentVariable("DISPLAY")))
             throw new EnvironmentError("no X display: DISPLAY is not set (on a headless machine use `xvfb-run -a`, from `sudo apt-get install xvfb xauth`; or render offscreen with `render`)");
         GameFramework.Native.OpenTKNative.Install();
         try
@@ -131,7 +133,7 @@ public sealed class MainGameWindow : GameWindow
         }
         catch (Exception e) when (e is not OutOfMemoryException)
         {
-            throw new EnvironmentError($"cannot open a GL window on DISPLAY={Environment.GetEnvironmentVariable("DISPLAY")}: {e.Message}");
+            throw new EnvironmentError($"cannot open a GL window{(x11 ? $" on DISPLAY={Environment.GetEnvironmentVariable("DISPLAY")}" : "")}: {e.Message}");
         }
     }
 

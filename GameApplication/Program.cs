@@ -60,6 +60,7 @@ public static class Program
         root.Subcommands.Add(ObjInfoCommand.Build());
         root.Subcommands.Add(ViewCommand.Build());
         root.Subcommands.Add(BenchCommand.Build());
+        root.Subcommands.Add(CompareCommand.Build());
         return root;
     }
 }

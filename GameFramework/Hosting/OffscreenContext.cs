@@ -9,11 +9,13 @@ namespace GameFramework.Hosting;
 /// <summary>
 /// An OSMesa context (software GL, no display needed) wrapped into an OpenTK
 /// <see cref="GraphicsContext"/> so that the ordinary <c>GL.*</c> calls work. Current on the creating thread.
+/// On Windows, which has no OSMesa, a WGL pbuffer with the same buffers (<see cref="WglOffscreen"/>).
 /// </summary>
 public sealed unsafe class OffscreenContext : IDisposable
 {
     IntPtr context;
     byte* buffer;
+    readonly WglOffscreen? wgl;
     readonly GraphicsContext openTK;
 
     public int Width { get; private set; }
@@ -25,6 +27,13 @@ public sealed unsafe class OffscreenContext : IDisposable
     {
         CheckSize(width, height);
         OpenTKNative.Install();
+        if (OperatingSystem.IsWindows())
+        {
+            wgl = new WglOffscreen(width, height);
+            (context, AccumulationBits, Width, Height) = (wgl.Context, wgl.AccumulationBits, width, height);
+            openTK = new GraphicsContext(new ContextHandle(context), Wgl.GetProcAddress, () => new ContextHandle(Wgl.GetCurrentContext()));
+            return;
+        }
         OSMesa.Load();
         // RGBA with 24-bit depth and 8-bit stencil; an accumulation buffer when the driver has one.
         AccumulationBits = 16;
@@ -44,6 +53,12 @@ public sealed unsafe class OffscreenContext : IDisposable
     public void Resize(int width, int height)
     {
         CheckSize(width, height);
+        if (wgl != null)
+        {
+            wgl.Resize(width, height);
+            (Width, Height) = (width, height);
+            return;
+        }
         var old = buffer;
         buffer = (byte*)NativeMemory.AllocZeroed((nuint)width * (nuint)height * 4);
         if (!OSMesa.MakeCurrent(context, buffer, width, height))
@@ -70,6 +85,12 @@ public sealed unsafe class OffscreenContext : IDisposable
     {
         if (context == IntPtr.Zero) return;
         openTK.Dispose();
+        if (wgl != null)
+        {
+            wgl.Dispose();
+            context = IntPtr.Zero;
+            return;
+        }
         OSMesa.DestroyContext(context);
         context = IntPtr.Zero;
         NativeMemory.Free(buffer);

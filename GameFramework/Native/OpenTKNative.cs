@@ -5,7 +5,8 @@ namespace GameFramework.Native;
 
 /// <summary>
 /// OpenTK 2.0 names its native libraries the Windows way and relies on Mono's dllmap
-/// (OpenTK.dll.config) to find them on Linux. .NET ignores dllmap, so this resolver does its job.
+/// (OpenTK.dll.config) to find them on Linux. .NET ignores dllmap, so on Linux this resolver does its job
+/// (on Windows the names are the real ones). It also starts OpenTK's toolkit with a pinned backend.
 /// </summary>
 public static class OpenTKNative
 {
@@ -30,13 +31,28 @@ public static class OpenTKNative
         ["openal32.dll"] = ["libopenal.so.1"],
     };
 
-    static int installed;
+    static readonly Lock Gate = new();
+    static bool installed;
 
-    /// <summary>Installs the map for the OpenTK assembly; safe to call more than once.</summary>
+    /// <summary>
+    /// Installs the map for the OpenTK assembly (Linux) and starts OpenTK's toolkit with the platform's own
+    /// backend (X11 on Linux, Win32 on Windows), never SDL2; safe to call more than once, from any thread.
+    /// With <see cref="OpenTK.PlatformBackend.Default"/> OpenTK 2.0 picks SDL2 whenever libSDL2 is installed, even
+    /// for offscreen work; SDL2 then prints "XDG_RUNTIME_DIR is invalid" on stderr and does not update a title
+    /// with an em dash, so what a command prints would depend on what else the machine has. High resolution is
+    /// OpenTK's default (on Windows the process is DPI aware, so an 800x600 window has 800x600 pixels).
+    /// </summary>
     public static void Install()
     {
-        if (Interlocked.Exchange(ref installed, 1) == 1) return;
-        NativeLibrary.SetDllImportResolver(typeof(OpenTK.Toolkit).Assembly, Resolve);
+        lock (Gate)
+        {
+            if (installed) return;
+            if (OperatingSystem.IsLinux()) NativeLibrary.SetDllImportResolver(typeof(OpenTK.Toolkit).Assembly, Resolve);
+            // The first Init wins: every later Toolkit.Init() (GraphicsContext, GameWindow) returns this toolkit,
+            // so it runs before anything of OpenTK's, under a lock another thread's Install waits for.
+            OpenTK.Toolkit.Init(new OpenTK.ToolkitOptions { Backend = OpenTK.PlatformBackend.PreferNative, EnableHighResolution = true });
+            installed = true;
+        }
     }
 
     static IntPtr Resolve(string name, Assembly assembly, DllImportSearchPath? searchPath)
