@@ -178,6 +178,7 @@ public sealed class MainGameWindow : GameWindow
         if (comparison != null) StartReference();
         reportedError = false;
         Title = SceneTitle;
+        X11WindowTitle.Set(WindowInfo.Handle, Title); // Linux: the title in UTF-8 too (OpenTK sets only WM_NAME)
         Console.WriteLine($"{Scene.Section} {Scene.Title}: {Scene.Teaches}" + (Scene.Keys.Length > 0 ? $" Keys: {Scene.Keys}" : ""));
         Console.WriteLine(SceneSource.Describe(Scene, driver.Game.GetType()));
     }
