@@ -15,7 +15,7 @@ public static class RenderCommand
         var frames = OptionValues.Ints("--frame", "Frame to render (repeatable); default: the scene's golden frames", 0, OptionValues.MaxFrame);
         var size = new Option<string>("--size") { Description = "Image size WxH.", DefaultValueFactory = _ => OptionValues.DefaultSize };
         var outDir = new Option<string>("--out") { Description = "Output folder; frames go to DIR/<id>/frame-<N>.png.", DefaultValueFactory = _ => "renders" };
-        var command = new Command("render", "Render scenes offscreen (OSMesa) to PNG. `render --all --out Tests/Goldens` re-blesses every golden.")
+        var command = new Command("render", "Render scenes offscreen (OSMesa on Linux, a hidden WGL window on Windows) to PNG. `render --all --out Tests/Goldens` re-blesses every golden.")
             { ids, all, frames, size, outDir };
         command.SetAction(r => Run(r.GetValue(ids) ?? [], r.GetValue(all), r.GetValue(frames) ?? [], OptionValues.Size(r.GetValue(size)!),
             r.GetValue(outDir)!, r.InvocationConfiguration.Output));
