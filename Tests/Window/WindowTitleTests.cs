@@ -74,11 +74,27 @@ public class WindowTitleTests
         var scene = SceneCatalog.All[index];
         string position = string.Create(CultureInfo.InvariantCulture, $"({index + 1}/{SceneCatalog.All.Count})");
         string expected = $"{scene.Section} {scene.SectionTitle} — {scene.Title} {position}";
-        string net = WaitFor(() => Run("xprop", "-id", window, "-notype", "_NET_WM_NAME"), p => p.Contains(position, StringComparison.Ordinal), $"_NET_WM_NAME with {position}");
+        string net = WaitFor(() => Unescape(Run("xprop", "-id", window, "-notype", "_NET_WM_NAME")), p => p.Contains(position, StringComparison.Ordinal), $"_NET_WM_NAME with {position}");
         Assert.That(net, Does.Contain($"\"{expected}"), "_NET_WM_NAME, UTF-8");
         // WM_NAME is OpenTK's XStoreName: the same bytes, which xprop shows escaped where they are not Latin-1.
         string wm = Run("xprop", "-id", window, "-notype", "WM_NAME");
         Assert.That(wm, Does.Contain($"\"{scene.Section} {scene.SectionTitle} ").And.Contain($"{scene.Title} {position}"), "WM_NAME");
+    }
+
+    /// <summary>xprop's output as text: in a locale it cannot print UTF-8 in (CI's de_DE may not be generated) it writes bytes as \ooo.</summary>
+    static string Unescape(string printed)
+    {
+        var bytes = new List<byte>();
+        for (int i = 0; i < printed.Length; i++)
+        {
+            if (printed[i] == '\\' && i + 3 < printed.Length && printed.AsSpan(i + 1, 3).ToString().All(c => c is >= '0' and <= '7'))
+            {
+                bytes.Add((byte)Convert.ToInt32(printed.Substring(i + 1, 3), 8));
+                i += 3;
+            }
+            else bytes.AddRange(System.Text.Encoding.UTF8.GetBytes(printed[i].ToString()));
+        }
+        return System.Text.Encoding.UTF8.GetString(bytes.ToArray());
     }
 
     static string WaitFor(Func<string> read, Func<string, bool> done, string what)
