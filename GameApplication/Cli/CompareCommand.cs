@@ -1,5 +1,6 @@
 using System.CommandLine;
 using GameFramework.Imaging;
+using GameHosting.Imaging;
 
 namespace GameApplication.Cli;
 

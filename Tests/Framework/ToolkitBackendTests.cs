@@ -1,10 +1,10 @@
-using GameFramework.Hosting;
+using GameHosting;
 using Tests.Support;
 
 namespace Tests.Framework;
 
 /// <summary>
-/// OpenTK's toolkit is pinned to the platform's own backend (GameFramework/Native/OpenTKNative.cs): with
+/// OpenTK's toolkit is pinned to the platform's own backend (GameHosting/Native/OpenTKNative.cs): with
 /// OpenTK 2.0's default it takes SDL2 whenever libSDL2 is installed, and then every command prints an
 /// "XDG_RUNTIME_DIR is invalid" line on stderr. CI installs libSDL2 so these would fail without the pin.
 /// </summary>

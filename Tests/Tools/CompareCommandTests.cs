@@ -1,4 +1,5 @@
 using GameFramework.Imaging;
+using GameHosting.Imaging;
 using Tests.Support;
 
 namespace Tests.Tools;
@@ -12,7 +13,7 @@ public class CompareCommandTests
     {
         string path = Work(relative);
         Directory.CreateDirectory(Path.GetDirectoryName(path)!);
-        Png.Write(path, image);
+        PngWriter.Write(path, image);
         return path;
     }
 
