@@ -61,10 +61,12 @@ public sealed class MainGameWindow : GameWindow
         Input.Attach(this);
     }
 
-    /// <summary>Opens the window; fails with an <see cref="EnvironmentError"/> when there is no X display.</summary>
+    /// <summary>Opens the window; fails with an <see cref="EnvironmentError"/> when there is no display (Linux: no X display).</summary>
     public static MainGameWindow Open(SceneInfo scene, Comparison? comparison = null)
     {
-        if (string.IsNullOrEmpty(Environment.GetEnvironmentVariable("DISPLAY")))
+        // Linux windows are X11 windows; Windows always has its desktop.
+        bool x11 = OperatingSystem.IsLinux();
+        if (x11 && string.IsNullOrEmpty(Environment.GetEnvironmentVariable("DISPLAY")))
             throw new EnvironmentError("no X display: DISPLAY is not set (on a headless machine use `xvfb-run -a`, from `sudo apt-get install xvfb xauth`; or render offscreen with `render`)");
         GameHosting.Native.OpenTKNative.Install();
         // OpenTK 2.0 takes its SDL2 backend when libSDL2 is installed, and SDL2's window ignores the mode's
@@ -77,7 +79,7 @@ public sealed class MainGameWindow : GameWindow
         }
         catch (Exception e) when (e is not OutOfMemoryException)
         {
-            throw new EnvironmentError($"cannot open a GL window on DISPLAY={Environment.GetEnvironmentVariable("DISPLAY")}: {e.Message}");
+            throw new EnvironmentError($"cannot open a GL window{(x11 ? $" on DISPLAY={Environment.GetEnvironmentVariable("DISPLAY")}" : "")}: {e.Message}");
         }
     }
 
@@ -150,6 +152,7 @@ public sealed class MainGameWindow : GameWindow
         Timeline.Follow(Loop);
         reportedError = false;
         Title = Navigator.Title;
+        X11WindowTitle.Set(WindowInfo.Handle, Title); // Linux: the title in UTF-8 too (OpenTK sets only WM_NAME)
         Navigator.Describe(driver.Game);
     }
 

@@ -22,7 +22,7 @@ public static class RenderCommand
             Description = "PNG compression: fast (zlib level 1) or small (level 6, for goldens: 0.55x the bytes, about 3x the time); the pixels are the same.",
             DefaultValueFactory = _ => PngCompression.Fast,
         };
-        var command = new Command("render", "Render scenes offscreen (OSMesa) to PNG. `render --all --out Tests/Goldens --compression small` re-blesses every golden.")
+        var command = new Command("render", "Render scenes offscreen (OSMesa on Linux, a hidden WGL window on Windows) to PNG. `render --all --out Tests/Goldens --compression small` re-blesses every golden.")
             { ids, all, frames, size, outDir, compression };
         command.SetAction(r => Run(r.GetValue(ids) ?? [], r.GetValue(all), r.GetValue(frames) ?? [], OptionValues.Size(r.GetValue(size)!),
             r.GetValue(outDir)!, r.GetValue(compression), r.InvocationConfiguration.Output));
