@@ -39,6 +39,7 @@ public sealed class MainGameWindow : GameWindow
     internal WindowOverlay Overlay { get; } = new();
     internal Comparison? Comparison { get; private init; }
     internal Screenshot Screenshot { get; } = new();
+    internal Timeline Timeline { get; }
     internal InputScript? Script { get; set; } // scripted input instead of the keyboard (ScriptedFrames)
     internal bool ThrowGLErrors { get; set; }
     readonly HostControls controls;
@@ -51,6 +52,7 @@ public sealed class MainGameWindow : GameWindow
         Navigator = new SceneNavigator(scene);
         Comparison = comparison;
         controls = new HostControls(this);
+        Timeline = new Timeline(this);
         VSync = VSyncMode.On; // on by default, but take no chances
         Load += Initialize;
         UpdateFrame += Update;
@@ -67,6 +69,9 @@ public sealed class MainGameWindow : GameWindow
         if (x11 && string.IsNullOrEmpty(Environment.GetEnvironmentVariable("DISPLAY")))
             throw new EnvironmentError("no X display: DISPLAY is not set (on a headless machine use `xvfb-run -a`, from `sudo apt-get install xvfb xauth`; or render offscreen with `render`)");
         GameHosting.Native.OpenTKNative.Install();
+        // OpenTK 2.0 takes its SDL2 backend when libSDL2 is installed, and SDL2's window ignores the mode's
+        // accumulation buffer (motion blur's GL.Accum was an InvalidOperation); the native X11/GLX one asks for it.
+        OpenTK.Toolkit.Init(new OpenTK.ToolkitOptions { Backend = OpenTK.PlatformBackend.PreferNative });
         try
         {
             Window = new MainGameWindow(scene, comparison);
@@ -117,6 +122,7 @@ public sealed class MainGameWindow : GameWindow
     void Render(object? sender, FrameEventArgs e)
     {
         Overlay.CountFrame(e.Time);
+        Screenshot.CountFrame();
         if (Loop != null)
         {
             RenderGame();
@@ -143,6 +149,7 @@ public sealed class MainGameWindow : GameWindow
         driver.Start(ClientSize.Width, ClientSize.Height);
         Loop = new FixedStepLoop(driver) { Paused = paused, SlowMotion = slow };
         Comparison?.StartReference(this, Loop);
+        Timeline.Follow(Loop);
         reportedError = false;
         Title = Navigator.Title;
         X11WindowTitle.Set(WindowInfo.Handle, Title); // Linux: the title in UTF-8 too (OpenTK sets only WM_NAME)
@@ -161,7 +168,7 @@ public sealed class MainGameWindow : GameWindow
     {
         if (Loop == null) return;
         controls.Handle();
-        Loop?.Advance(realSeconds, () => Script != null ? Script.FrameAt(Loop.Frame + 1) : Input.ForGame(hostHasKeys: Navigator.Browsing));
+        Loop?.Advance(realSeconds, () => Script != null ? Script.FrameAt(Loop.Frame + 1) : Input.ForGame(hostHasKeys: Navigator.Browsing || Timeline.Typing));
     }
 
     /// <summary>The game's frame (after the CadetBlue clear), without the overlay.</summary>
@@ -175,7 +182,7 @@ public sealed class MainGameWindow : GameWindow
     }
 
     internal void DrawOverlay() => Overlay.Draw(Navigator, new HostStatus(Loop?.Frame ?? 0, Overlay.Fps, Loop?.Paused ?? false,
-        Loop?.SlowMotion ?? false, Comparison?.Describe()), ClientSize.Width, ClientSize.Height);
+        Loop?.SlowMotion ?? false, Comparison?.Describe(), Timeline.Typed), Screenshot.Notice, ClientSize.Width, ClientSize.Height);
 
     /// <summary>Renders, then reports a GL error once on the console (or throws it, under <see cref="ThrowGLErrors"/>).</summary>
     void RenderChecked(SceneDriver driver, string what)

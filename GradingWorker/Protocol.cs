@@ -56,7 +56,16 @@ public sealed record ScriptedInput(int Update, int[] Keys, int[] Buttons, int Mo
 /// width × height × 4 bytes of RGBA, top row first.
 /// </summary>
 /// <param name="Event">One of <see cref="Events"/>.</param>
-public sealed record WorkerMessage(string Event, string? Id = null, string? Student = null, string? Failure = null, int Frame = -1, string[]? Ids = null);
+/// <param name="Kind">With a result's <see cref="Failure"/>: one of <see cref="FailureKinds"/> (none: the scene crashed).</param>
+public sealed record WorkerMessage(string Event, string? Id = null, string? Student = null, string? Failure = null, int Frame = -1, string[]? Ids = null,
+    string? Kind = null);
+
+/// <summary>What a failed result counts as, for the grader's outcomes.</summary>
+public static class FailureKinds
+{
+    /// <summary>not-submitted: no class is marked with the exercise's id; fail: the class cannot be used, or left an OpenGL error.</summary>
+    public const string NotSubmitted = "not-submitted", Fail = "fail";
+}
 
 /// <summary>The events, in the order a worker sends them.</summary>
 public static class Events

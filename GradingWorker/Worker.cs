@@ -26,6 +26,7 @@ public static class Worker
 
     public static int Main(string[] args)
     {
+        GameHosting.Native.HeapThresholds.KeepHeap(); // it renders: docs/benchmarks.md, "A stable full frame"
         string? channelHandle = null, assemblyPath = null;
         for (int i = 0; i + 1 < args.Length; i += 2)
             switch (args[i])
@@ -75,7 +76,7 @@ public static class Worker
             channel.Send(new(Events.Start, exercise.Id, student.Name));
             if (student.Create == null)
             {
-                channel.Send(new(Events.Result, exercise.Id, student.Name, Failure: student.Problem));
+                channel.Send(new(Events.Result, exercise.Id, student.Name, Failure: student.Problem, Kind: student.ProblemKind));
                 continue;
             }
             try
@@ -86,7 +87,7 @@ public static class Worker
             }
             catch (Exception e)
             {
-                channel.Send(new(Events.Result, exercise.Id, student.Name, Failure: Failures.Explain(e, assembly)));
+                channel.Send(new(Events.Result, exercise.Id, student.Name, Failure: Failures.Explain(e, assembly), Kind: Failures.IsGLError(e) ? FailureKinds.Fail : null));
                 // What a failed scene leaves behind (a half-initialised manager, a thread it started) must not reach
                 // the next exercise: the grader starts a fresh process for the rest.
                 return 0;

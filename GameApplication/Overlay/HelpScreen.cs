@@ -9,7 +9,7 @@ namespace GameApplication.Overlay;
 /// <param name="Frame">The frame on screen: how many 1/60 s steps the scene has run.</param>
 /// <param name="Fps">Frames per second the window draws (real time).</param>
 /// <param name="Mode">The student-vs-reference view, or null outside an exercise comparison.</param>
-public sealed record HostStatus(int Frame, double Fps, bool Paused, bool SlowMotion, string? Mode = null);
+public sealed record HostStatus(int Frame, double Fps, bool Paused, bool SlowMotion, string? Mode = null, string? TypedFrame = null);
 
 /// <summary>The text of the F1 help overlay and the status line; pure, so it is tested without GL.</summary>
 public static class HelpScreen
@@ -23,6 +23,7 @@ public static class HelpScreen
         if (status.Paused) line += "  PAUSED (. or Right steps 1/60 s)";
         if (status.SlowMotion) line += string.Create(CultureInfo.InvariantCulture, $"  SLOW MOTION x{FixedStepLoop.SlowMotionSpeed:0.##}");
         if (status.Mode != null) line += $"  {status.Mode}";
+        if (status.TypedFrame != null) line += $"  go to frame: {status.TypedFrame}_ (Enter)";
         return line;
     }
 
@@ -40,10 +41,36 @@ public static class HelpScreen
         lines.Add(OverlayLine.Plain(""));
         Add("Scene keys: " + (scene.Keys.Length > 0 ? scene.Keys : "none"), Key);
         Add("Window keys:", Key);
-        foreach (var (keys, does) in hostKeys) Add($"  {keys,-22} {does}", Key);
+        foreach (var (keys, does) in hostKeys) foreach (var l in KeyRow(keys, does, columns)) lines.Add(new(l, Key));
         lines.Add(OverlayLine.Plain(""));
         Add(StatusLine(status), Status);
         return lines;
+    }
+
+    /// <summary>A row of the key table: the keys in their column, what they do wrapped under itself (a hanging indent); narrow, the keys on a line of their own.</summary>
+    public static IEnumerable<string> KeyRow(string keys, string does, int columns)
+    {
+        string prefix = $"  {keys,-22} ";
+        if (columns - prefix.Length < 16) prefix = "    ";
+        var rows = new List<string>();
+        if (prefix.Length == 4) rows.Add(Abbreviate("  " + keys, columns));
+        var wrapped = Wrap(does, Math.Max(1, columns - prefix.Length)).ToList();
+        for (int i = 0; i < wrapped.Count; i++)
+            rows.Add((i == 0 ? prefix : new string(' ', prefix.Length)) + wrapped[i]);
+        return rows;
+    }
+
+    /// <summary>
+    /// <paramref name="text"/> if it fits in <paramref name="columns"/>, else its words that fit followed by "...";
+    /// only a first word longer than the line is cut.
+    /// </summary>
+    public static string Abbreviate(string text, int columns)
+    {
+        if (text.Length <= columns) return text;
+        int room = Math.Max(0, columns - 3);
+        int end = text.LastIndexOf(' ', Math.Min(room, text.Length - 1));
+        while (end > 0 && text[end - 1] == ' ') end--;
+        return (end > 0 ? text[..end] : text[..room]) + "...";
     }
 
     /// <summary>Splits at spaces so no line is longer than <paramref name="columns"/> (a longer word is cut).</summary>
@@ -53,6 +80,7 @@ public static class HelpScreen
         foreach (var word in text.Split(' '))
         {
             var w = word;
+            if (w.Length == 0 && line.Length == 0) continue; // the spaces of an indent or between two words
             while (w.Length > columns)
             {
                 if (line.Length > 0) { yield return line; line = ""; }

@@ -3,31 +3,27 @@ using Tests.Support;
 
 namespace Tests.Chapter04;
 
-/// <summary>
-/// 1.4.7 with the accumulation buffer: only the right triangle, averaged over eight sub-pixel shifts, has edge
-/// pixels between the background and white; the left one, drawn once, is hard-edged.
-/// </summary>
+/// <summary>1.4.7 polygon smoothing by the accumulation buffer: the anti-aliased edges come from the jittered pictures.</summary>
 [TestOf(typeof(PolygonSmoothAccum))]
-public class PolygonSmoothAccumTests
+public sealed class PolygonSmoothAccumTests
 {
+    static readonly int Bg = Pixels.CadetBlue.R;
+
+    /// <summary>Averaged over eight jittered pictures the right triangle's edge pixels are partly covered; the left
+    /// one, drawn once, has none (every pixel is white or the sky).</summary>
     [Test]
-    public void OnlyTheAccumulatedTriangleHasSoftEdges()
+    public void AccumulatedTriangleHasSoftEdgesTheSingleOneHasNone()
     {
         var image = TestRender.Frame("polygon-smooth-accum", 0);
-        var background = (image.Pixels[0], image.Pixels[1], image.Pixels[2]);
         int left = 0, right = 0;
         for (int y = 0; y < image.Height; y++)
             for (int x = 0; x < image.Width; x++)
             {
-                int i = (y * image.Width + x) * 4;
-                var p = (image.Pixels[i], image.Pixels[i + 1], image.Pixels[i + 2]);
-                if (p == background || p == ((byte)255, (byte)255, (byte)255)) continue;
+                var (r, _, _, _) = image[x, y];
+                if (r <= Bg + 16 || r >= 255 - 16) continue;
                 if (x < image.Width / 2) left++; else right++;
             }
-        Assert.Multiple(() =>
-        {
-            Assert.That(left, Is.Zero, "the triangle drawn once has only background and white pixels");
-            Assert.That(right, Is.GreaterThan(100), "the accumulated triangle's edge pixels lie between background and white");
-        });
+        Assert.That(left, Is.Zero, "the triangle drawn once");
+        Assert.That(right, Is.GreaterThan(300), "partly covered edge pixels of the accumulated triangle");
     }
 }
