@@ -45,8 +45,24 @@ public sealed unsafe class OffscreenContext : IDisposable
         }
         if (context == IntPtr.Zero) throw new OffscreenUnavailableException("OSMesaCreateContextExt failed: libOSMesa could not create an RGBA context");
         Resize(width, height);
-        openTK = new GraphicsContext(new ContextHandle(context), OSMesa.GetProcAddress,
-            () => new ContextHandle(OSMesa.GetCurrentContext()));
+        Live[context] = 0;
+        openTK = new GraphicsContext(new ContextHandle(context), OSMesa.GetProcAddress, CurrentContext);
+    }
+
+    // OpenTK keeps one "which context is current" function for the whole process, the one the last external
+    // context brought. OSMesa's answers for a window's GLX context too (the GL dispatch's current context is shared
+    // by libOSMesa and Mesa's GLX), with a pointer that is no OSMesa context; so it is believed only for the
+    // contexts made here, and otherwise GLX is asked (the native X11 window's contexts).
+    static readonly System.Collections.Concurrent.ConcurrentDictionary<IntPtr, byte> Live = new();
+    static readonly Lazy<IntPtr> GlxGetCurrentContext = new(() =>
+        NativeLibrary.TryLoad("libGL.so.1", out var gl) && NativeLibrary.TryGetExport(gl, "glXGetCurrentContext", out var f) ? f : IntPtr.Zero);
+
+    static ContextHandle CurrentContext()
+    {
+        IntPtr mesa = OSMesa.GetCurrentContext();
+        if (mesa != IntPtr.Zero && Live.ContainsKey(mesa)) return new ContextHandle(mesa);
+        IntPtr glx = GlxGetCurrentContext.Value;
+        return new ContextHandle(glx == IntPtr.Zero ? IntPtr.Zero : ((delegate* unmanaged<IntPtr>)glx)());
     }
 
     /// <summary>Gives the context a new colour buffer of the given size and makes it current.</summary>
@@ -91,6 +107,11 @@ public sealed unsafe class OffscreenContext : IDisposable
             context = IntPtr.Zero;
             return;
         }
+        // Nothing current afterwards: OSMesaDestroyContext leaves the destroyed context current on this thread, and
+        // OpenTK's GraphicsContext.CurrentContext (asked when a window is made on this thread later, with the
+        // native X11 backend) would look that handle up among the live contexts and throw KeyNotFoundException.
+        if (OSMesa.GetCurrentContext() == context) OSMesa.MakeCurrent(IntPtr.Zero, null, 0, 0);
+        Live.TryRemove(context, out _);
         OSMesa.DestroyContext(context);
         context = IntPtr.Zero;
         NativeMemory.Free(buffer);
