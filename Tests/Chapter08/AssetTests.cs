@@ -40,6 +40,7 @@ public sealed class AssetTests
     [TestCase("ui_atlas.png", 512, 512, 6)]
     [TestCase("snow.png", 128, 128, 6)]
     [TestCase("checker.png", 64, 64, 2)]
+    [TestCase("filter_labels.png", 128, 128, 2)]
     [TestCase("heightmap.png", 64, 64, 2)]
     [TestCase("terrain_mask.png", 64, 64, 6)]
     [TestCase("bricks_normal.png", 256, 256, 2)]

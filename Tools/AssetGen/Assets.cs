@@ -19,6 +19,7 @@ public static class Assets
         ("ui_atlas.png", EncodeRgba(UiAtlas())),
         ("snow.png", EncodeRgba(Snowflake())),
         ("checker.png", EncodeRgb(Checker())),
+        ("filter_labels.png", EncodeRgb(FilterLabels())),
         ("font.png", EncodeRgba(Font.Sheet())),
         .. SurfaceAssets.All().Select(a => (a.Name, a.Alpha ? EncodeRgba(a.Image) : EncodeRgb(a.Image))),
         .. Meshes.All(),
@@ -259,5 +260,39 @@ public static class Assets
                 image[x, y] = (v, v, v, 255);
             }
         return image;
+    }
+
+    /// <summary>The labels of the 1.8.6 filter panels, in the panels' order (magnified Nearest, Linear; minified Nearest,
+    /// Linear, LinearMipmapLinear), one cell each in <see cref="FilterLabels"/>; a label of two lines is one cell. Upper
+    /// case and digits only: those glyphs of the font are fixed.</summary>
+    public static readonly string[][] FilterLabelLines =
+        [["MAG NEAREST"], ["MAG LINEAR"], ["MIN NEAREST"], ["MIN LINEAR"], ["MIN LINEAR", "MIPMAP LINEAR"]];
+
+    /// <summary>A label cell of <see cref="FilterLabels"/>: 79x21 texels at (0, <see cref="LabelCellPitch"/> · i).</summary>
+    public const int LabelCellWidth = 79, LabelCellHeight = 21, LabelCellPitch = 24;
+
+    /// <summary>
+    /// 128x128 RGB label atlas for the filter panels: white boxes with dark 5x7 text, centred, one box under the other.
+    /// The whole texture is white, so a sample that strays over a cell's edge still reads the box.
+    /// </summary>
+    public static RgbaImage FilterLabels()
+    {
+        var c = new Canvas(128, 128);
+        c.Rect(0, 0, 128, 128, new Rgba(255, 255, 255));
+        for (int i = 0; i < FilterLabelLines.Length; i++)
+        {
+            var lines = FilterLabelLines[i];
+            // One line sits in the middle row band (7 + 7 + 7 texels); two lines leave 2 texels above, 3 between, 2 below.
+            int y = LabelCellPitch * i + (lines.Length == 1 ? 7 : 2);
+            foreach (var line in lines)
+            {
+                int width = 6 * line.Length - 1;
+                if ((LabelCellWidth - width) % 2 != 0 || width > LabelCellWidth)
+                    throw new InvalidDataException($"filter label '{line}' cannot be centred in {LabelCellWidth} texels");
+                c.Text(line, (LabelCellWidth - width) / 2, y, 1, new Rgba(20, 20, 20));
+                y += 10;
+            }
+        }
+        return c.ToImage();
     }
 }

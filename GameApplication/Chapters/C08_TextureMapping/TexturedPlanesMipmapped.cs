@@ -8,9 +8,17 @@ namespace GameApplication.Chapters.C08_TextureMapping;
 /// 1.8.10 Mip Mapping, the follow-along on TexturedPlanes: S6 with every texture given the LinearMipmapLinear min
 /// filter (mag stays Linear: magnification has no mipmaps) and its mip chain from <c>GL.GenerateMipmap</c>, called
 /// after the upload. Each step of the section is a scene of its own written out in full, from Game, so its file reads like the book's listing for that step.
+/// The camera looks from three times as far along the book's line of sight, (-21, 15, -21): from the book's
+/// (-7, 5, -7) the taxi's 256 texels cover about 160 pixels and mipmaps change nothing a student can see; from here
+/// every texture is minified several texels to a pixel, where Linear alone picks scattered texels (the lettering and
+/// the huts' stripes break up and shimmer as the camera moves) and the mip chain keeps them smooth.
 /// </summary>
 public sealed class TexturedPlanesMipmapped : Game
 {
+    /// <summary>The camera (Render writes the same numbers out): the book's, three times as far from the origin.</summary>
+    public static readonly Vector3 CameraPosition = new(-21.0f, 15.0f, -21.0f);
+    public static Matrix4 View => Matrix4.LookAt(CameraPosition, new Vector3(0.0f, 0.0f, 0.0f), new Vector3(0.0f, 1.0f, 0.0f));
+
     Grid grid = null!;
     int taxiTexture = -1;
     int housesTexture = -1;
@@ -51,7 +59,8 @@ public sealed class TexturedPlanesMipmapped : Game
 
     public override void Render()
     {
-        Matrix4 lookAt = Matrix4.LookAt(new Vector3(-7.0f, 5.0f, -7.0f), new Vector3(0.0f, 0.0f, 0.0f), new Vector3(0.0f, 1.0f, 0.0f));
+        // Three times the book's distance: far enough that the textures are minified.
+        Matrix4 lookAt = Matrix4.LookAt(new Vector3(-21.0f, 15.0f, -21.0f), new Vector3(0.0f, 0.0f, 0.0f), new Vector3(0.0f, 1.0f, 0.0f));
         GL.LoadMatrix(Matrix4.Transpose(lookAt).Matrix);
 
         // The grid writes no depth: the houses (S4) reach 1 unit below the floor and are drawn over it.

@@ -5,8 +5,8 @@ using Tests.Support;
 namespace Tests.Chapter08;
 
 /// <summary>1.8.13: the scene graph's transforms, the far-to-near sort and what it changes on screen.</summary>
-[TestFixture]
-public sealed class SortingTests
+[TestOf(typeof(SortingObjects))]
+public sealed class SortingObjectsTests
 {
     [Test]
     public void WorldTransformChainsParents()

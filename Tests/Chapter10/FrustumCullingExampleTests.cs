@@ -1,47 +1,19 @@
 using GameApplication.Chapters.C10_Optimization;
 using GameFramework;
 using Math_Implementation;
-using OpenTK.Graphics.OpenGL;
 using OpenTK.Input;
 using Tests.Support;
+using static Tests.Chapter10.CullingProbe;
 
 namespace Tests.Chapter10;
 
 /// <summary>
-/// 1.10.5.1–1.10.5.2: the camera plane and the frustum with one plane convention (n·x + d, normals
-/// toward the inside), on objects known to be inside, outside and straddling; and renders in which the
-/// culled heads are really missing.
+/// 1.10.5.2: the frustum's six planes (normals toward the inside) on objects known to be inside, outside and
+/// straddling; renders in which the culled heads are really missing; the centre-point test against the sphere test.
 /// </summary>
-public class CullingTests
+[TestOf(typeof(FrustumCullingExample))]
+public sealed class FrustumCullingExampleTests
 {
-    static Camera At(Vector3 position, float yaw = 0)
-    {
-        var camera = new Camera { CameraPosition = position, Yaw = yaw, Aspect = 4f / 3f };
-        camera.Move3DCamera(new InputManager(), 0f);
-        return camera;
-    }
-
-    [Test]
-    public void Camera_plane_gives_signed_distances_in_front()
-    {
-        var camera = At(new Vector3(0, 0, 10));
-        Assert.That(Plane.HalfSpace(camera.CameraPlane, Vector3.Zero), Is.EqualTo(10).Within(1e-4));
-        Assert.That(Plane.HalfSpace(camera.CameraPlane, new Vector3(3, 7, 4)), Is.EqualTo(6).Within(1e-4), "any point, not only the origin");
-        Assert.That(Plane.HalfSpace(camera.CameraPlane, new Vector3(0, 0, 11)), Is.EqualTo(-1).Within(1e-4));
-        Assert.That(Plane.HalfSpace(At(new Vector3(0, 0, -5)).CameraPlane, Vector3.Zero), Is.EqualTo(-5).Within(1e-4), "walked past");
-        Assert.That(Plane.HalfSpace(At(new Vector3(0, 0, 10), 180).CameraPlane, Vector3.Zero), Is.EqualTo(-10).Within(1e-4), "turned round");
-    }
-
-    [Test]
-    public void Camera_plane_follows_a_turned_camera()
-    {
-        // Yaw 90 looks down -X. The book's twice-rotated points would put the plane's normal along +X.
-        var camera = At(new Vector3(0, 0, 10), 90);
-        Assert.That(Plane.HalfSpace(camera.CameraPlane, new Vector3(-5, 0, 10)), Is.EqualTo(5).Within(1e-4));
-        Assert.That(Plane.HalfSpace(camera.CameraPlane, new Vector3(5, 0, 10)), Is.EqualTo(-5).Within(1e-4));
-        Assert.That(camera.InFrontOfCamera(new Vector3(-1, 100, 3)), Is.True);
-    }
-
     [Test]
     public void Points_inside_outside_and_beyond_the_frustum()
     {
@@ -68,47 +40,6 @@ public class CullingTests
         Assert.That(camera.Frustum.ContainsSphere(centre, 1.4f), Is.True, "its sphere reaches into view");
         Assert.That(camera.Frustum.ContainsSphere(centre, 0.5f), Is.False, "a smaller sphere there is wholly outside");
         Assert.That(camera.Frustum.ContainsSphere(new Vector3(0, 0, 12), 1.5f), Is.False, "behind the near plane by more than its radius");
-    }
-
-    static bool IsHeadGreen((byte R, byte G, byte B, byte A) p) => p.G > 40 && p.R < 40 && p.B < 40;
-
-    /// <summary>Green head pixels in the main view, outside the map in the corner.</summary>
-    static int GreenInView(GameFramework.Imaging.RgbaImage image)
-    {
-        var (mx, my, mw, mh) = CullingMap.Viewport(image.Width, image.Height);
-        int top = image.Height - (my + mh), count = 0;
-        for (int y = 0; y < image.Height; y++)
-            for (int x = 0; x < image.Width; x++)
-                if (!(x >= mx && x < mx + mw && y >= top && y < top + mh) && IsHeadGreen(image[x, y])) count++;
-        return count;
-    }
-
-    [Test]
-    public void Halfspace_scene_culls_the_head_the_moment_its_centre_is_behind_though_half_of_it_is_on_screen()
-    {
-        int pixels = TestRender.Width * TestRender.Height;
-        // Brushing past: at frame 89 the centre is 0.12 in front of the camera plane, at 90 0.05 behind.
-        var before = new HalfspaceCullingExample();
-        Assert.That(GreenInView(TestRender.Frame(() => before, 89, TestRender.Width, TestRender.Height, Scenes.BrushPastTheHead)),
-            Is.GreaterThan(pixels / 10), "frame 89: the back of the head beside the camera is drawn");
-        Assert.That(before.Culled, Is.False);
-
-        var after = new HalfspaceCullingExample();
-        var culled = TestRender.Frame(() => after, 90, TestRender.Width, TestRender.Height, Scenes.BrushPastTheHead);
-        Assert.That(after.Culled, Is.True, "frame 90: the centre is behind the camera plane");
-        Assert.That(GreenInView(culled), Is.Zero, "frame 90: culled, nothing of the head is drawn");
-
-        // Without the test (the camera scene on the same walk) half of the head is still in view at frame 90.
-        var uncut = TestRender.Frame(() => new CameraExample(), 90, TestRender.Width, TestRender.Height, Scenes.BrushPastTheHead);
-        Assert.That(GreenInView(uncut), Is.GreaterThan(pixels / 40), "the camera scene draws the half of the head that is still in front");
-
-        // The map shows the culled head in red near its middle.
-        var (mx, my, mw, mh) = CullingMap.Viewport(culled.Width, culled.Height);
-        bool red = false;
-        for (int y = culled.Height - (my + mh); y < culled.Height - my; y++)
-            for (int x = mx; x < mx + mw; x++)
-                if (culled[x, y] is var (r, g, b, _) && r > 200 && g < 80 && b < 80) red = true;
-        Assert.That(red, Is.True, "the map marks the culled head red");
     }
 
     [Test]
@@ -193,5 +124,28 @@ public class CullingTests
         TestRender.Frame(() => point, 90, 400, 300, Scripts.WalkPastTheHead.Hold(Key.P, 1, 1));
         Assert.That(point.UsePointTest, Is.True, "P switches from the sphere test to the book's centre test");
         Assert.That(point.CulledCount, Is.GreaterThan(walked.CulledCount), "the centre-point test culls heads that straddle the edges");
+    }
+
+    /// <summary>Walking on, the sphere test keeps the head at the left edge that the centre-point test drops: the two
+    /// scenes' frame 60 differ visibly in the view itself, not only on the map.</summary>
+    [Test]
+    public void At_frame_60_the_two_tests_differ_in_the_view_outside_the_map()
+    {
+        var point = TestRender.Frame("frustum-culling", 60);
+        var sphere = TestRender.Frame("frustum-culling-sphere", 60);
+        var (mx, my, mw, mh) = CullingMap.Viewport(point.Width, point.Height);
+        int top = point.Height - (my + mh), differing = 0, leftEdge = 0;
+        for (int y = 0; y < point.Height; y++)
+            for (int x = 0; x < point.Width; x++)
+            {
+                if (x >= mx && x < mx + mw && y >= top && y < top + mh) continue;
+                var (a, b) = (point[x, y], sphere[x, y]);
+                if (Math.Max(Math.Abs(a.R - b.R), Math.Max(Math.Abs(a.G - b.G), Math.Abs(a.B - b.B))) < Visible.Levels) continue;
+                differing++;
+                if (x < point.Width / 8) leftEdge++;
+            }
+        Assert.That(differing, Is.GreaterThan(point.Width * point.Height / 100), "the kept head is a visible part of the view");
+        Assert.That(leftEdge, Is.GreaterThan(differing * 9 / 10), "and it is at the left edge");
+        Assert.That(GreenInView(sphere), Is.GreaterThan(GreenInView(point)), "the sphere test draws more of the heads");
     }
 }

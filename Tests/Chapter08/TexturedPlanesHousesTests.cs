@@ -1,0 +1,36 @@
+using GameApplication.Chapters.C08_TextureMapping;
+using Math_Implementation;
+using Tests.Support;
+using static Tests.Chapter08.PlanesProbe;
+
+namespace Tests.Chapter08;
+
+/// <summary>1.8.9 step S5: both houses from one atlas; without blending the transparent texels show black.</summary>
+[TestOf(typeof(TexturedPlanesHouses))]
+public sealed class TexturedPlanesHousesTests
+{
+    /// <summary>A point near house 1's top-left corner, where houses.png is transparent; the taxi is behind it.</summary>
+    internal static readonly Vector3 TransparentCorner = new(-0.5f + 12f / 186f, 0.5f - 12f / 326f, 0f);
+
+    /// <summary>An opaque texel: the hut's wall, right of house 2's quad.</summary>
+    internal static readonly Vector3 Wall = new(-0.5f + 150f / 186f, 0.5f - 200f / 326f, 0f);
+
+    [Test]
+    public void TransparentHouseTexelsAreBlackWithoutBlending()
+    {
+        Assert.That(Houses[12, 12].A, Is.Zero);
+        var at = Pixel(TransparentCorner, House1Model);
+        var noBlend = TestRender.Frame("textured-planes-5-houses", 0);
+        Pixels.AssertColor(noBlend, at.X, at.Y, (0, 0, 0), 0, "S5: alpha 0 texels are (0,0,0)");
+    }
+
+    [Test]
+    public void HouseOneShowsItsOwnRectangleOfTheAtlas()
+    {
+        var d = Pixel(Wall, House1Model);
+        Assert.That(InsideQuad(QuadOnScreen(House2Model), d.X, d.Y), Is.False, "the probe is clear of house 2's plane");
+        var image = TestRender.Frame("textured-planes-5-houses", 0);
+        var (r, g, b, _) = image[d.X, d.Y];
+        Assert.That(r, Is.GreaterThan(b + 30), $"brown wood: {(r, g, b)}");
+    }
+}
