@@ -1,11 +1,12 @@
-using GameHosting;
-using OpenTK.Graphics.OpenGL;
+using GameApplication.Chapters.C04_StatesAndPrimitives;
 using Tests.Support;
 
-namespace Tests.Framework;
+namespace Tests.Chapter04;
 
-/// <summary>Independent checks of the 1.4.9 Sample at the book's 800x600, from the NDC maths of its vertices.</summary>
-public class SampleTests
+/// <summary>Independent checks of the 1.4.9 Sample at the book's 800x600, from the NDC maths of its vertices. That it
+/// resets the polygon mode is <see cref="StatesAndPrimitivesGLStateTests"/>' check of every 1.4 scene.</summary>
+[TestOf(typeof(Sample))]
+public sealed class SampleTests
 {
     const int W = 800, H = 600;
     static GameFramework.Imaging.RgbaImage image = null!;
@@ -53,17 +54,4 @@ public class SampleTests
 
     [Test]
     public void BackgroundIsCadetBlue() => Pixels.AssertColor(image, 5, 595, Pixels.CadetBlue);
-
-    [Test]
-    public void SceneLeavesPolygonModeFill()
-    {
-        // The Sample resets PolygonMode, so whatever is drawn next is filled.
-        using var context = new OffscreenContext(8, 8);
-        var sample = new GameApplication.Chapters.C04_StatesAndPrimitives.Sample();
-        sample.Render();
-        var mode = new int[2];
-        GL.GetInteger(GetPName.PolygonMode, mode);
-        Assert.That((PolygonMode)mode[0], Is.EqualTo(PolygonMode.Fill));
-        GLCheck.ThrowIfError("Sample.Render");
-    }
 }

@@ -10,8 +10,8 @@ namespace Tests.Chapter07;
 /// f·white + (1 − f)·CadetBlue, with f from <see cref="FogScene.FogFactor"/>; and the distance is measured
 /// from the eye, not from the near plane (the book's claim).
 /// </summary>
-[TestFixture]
-public sealed class FogTests
+[TestOf(typeof(FogScene))]
+public sealed class FogSceneTests
 {
     sealed class FoggedWall(FogMode mode, float distance, float near) : Game
     {
