@@ -37,15 +37,6 @@ public sealed class LineSmoothTests
     public void OnlyTheRightHalfHasPartlyCoveredEdgePixels()
     {
         var image = TestRender.Frame("line-smooth", 0);
-        int left = 0, right = 0;
-        for (int y = 0; y < image.Height; y++)
-            for (int x = 0; x < image.Width; x++)
-            {
-                var (r, _, _, _) = image[x, y];
-                if (r <= Pixels.CadetBlue.R + 16 || r >= 255 - 16) continue;
-                if (x < image.Width / 2) left++; else right++;
-            }
-        Assert.That(left, Is.Zero, "unsmoothed: every pixel white or the sky");
-        Assert.That(right, Is.GreaterThan(500), "smoothed and blended: partly covered edge pixels (about 1050 at 400x300)");
+        Drawn.AssertSoftEdgesOnlyOnTheRight(image, 500, "unsmoothed: every pixel white or the sky", "smoothed and blended: partly covered edge pixels (about 1050 at 400x300)");
     }
 }
