@@ -97,5 +97,9 @@ public sealed class TexturedPlanesMipmappedTests
         float far = TopEdgePixels(TexturedPlanesMipmapped.View), near = TopEdgePixels(TexturedPlanes.View);
         Assert.That(256 / far, Is.GreaterThan(3), $"from this camera the taxi's top edge is {far:F0} pixels: several texels a pixel");
         Assert.That(256 / near, Is.LessThan(2), $"from the book's camera it is {near:F0} pixels: hardly minified, mipmaps change little");
+        // The scene's Render writes the camera out: the taxi's sky is where this view puts it.
+        var sky = Projector.ToPixelIndex(PlanesProbe.TaxiPoint(0.45f, 0.25f), TexturedPlanesMipmapped.View, TestRender.GoldenWidth, TestRender.GoldenHeight);
+        var p = TestRender.Frame("textured-planes-mipmapped", 0, TestRender.GoldenWidth, TestRender.GoldenHeight)[sky.X, sky.Y];
+        Assert.That(p.B, Is.GreaterThan(p.R + 60), $"the taxi's sky at {sky}: {p}");
     }
 }

@@ -11,7 +11,7 @@ namespace GameApplication.Chapters.C08_TextureMapping;
 /// The camera looks from three times as far along the book's line of sight, (-21, 15, -21): from the book's
 /// (-7, 5, -7) the taxi's 256 texels cover about 160 pixels and mipmaps change nothing a student can see; from here
 /// every texture is minified several texels to a pixel, where Linear alone picks scattered texels (the lettering and
-/// the huts' stripes break up and shimmer as the camera moves) and the mip chain keeps them smooth.
+/// the huts' stripes break up, and would shimmer were the camera moving) and the mip chain keeps them smooth.
 /// </summary>
 public sealed class TexturedPlanesMipmapped : Game
 {
