@@ -29,6 +29,12 @@ public static class PlanesProbe
     public static Matrix4 House2Model => Matrix4.Translate(TexturedPlanesWhiteHouses.House2Position) * Matrix4.AngleAxis(-130f, 0f, 1f, 0f)
         * Matrix4.Scale(0.53f, 1f, 1f) * Matrix4.Scale(3f);
 
+    /// <summary>A point of house 1's plane near its top-left corner, where houses.png is transparent; the taxi is behind it.</summary>
+    public static readonly Vector3 TransparentCorner = new(-0.5f + 12f / 186f, 0.5f - 12f / 326f, 0f);
+
+    /// <summary>A point of house 1's plane on an opaque texel: the hut's wall, right of house 2's quad.</summary>
+    public static readonly Vector3 Wall = new(-0.5f + 150f / 186f, 0.5f - 200f / 326f, 0f);
+
     public static (int X, int Y) Pixel(Vector3 p, Matrix4? model = null, Matrix4? view = null) => Projector.ToPixelIndex(p, view ?? View, model: model);
 
     public static void AssertNear(RgbaImage image, (int X, int Y) at, (byte R, byte G, byte B, byte A) texel, int tolerance, string what) =>

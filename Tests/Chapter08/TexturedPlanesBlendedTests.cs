@@ -11,7 +11,7 @@ public sealed class TexturedPlanesBlendedTests
     [Test]
     public void TransparentHouseTexelsShowTheTaxiBehind()
     {
-        var at = Pixel(TexturedPlanesHousesTests.TransparentCorner, House1Model);
+        var at = Pixel(TransparentCorner, House1Model);
         var blended = TestRender.Frame("textured-planes-6-blended", 0);
         var behind = TestRender.Frame("textured-planes-3-taxi", 0)[at.X, at.Y];
         Pixels.AssertColor(blended, at.X, at.Y, (behind.R, behind.G, behind.B), 1, "S6: the taxi shows through");
@@ -20,7 +20,7 @@ public sealed class TexturedPlanesBlendedTests
     [Test]
     public void OpaqueTexelsIgnoreBlending()
     {
-        var d = Pixel(TexturedPlanesHousesTests.Wall, House1Model);
+        var d = Pixel(Wall, House1Model);
         var (r, g, b, _) = TestRender.Frame("textured-planes-5-houses", 0)[d.X, d.Y];
         Pixels.AssertColor(TestRender.Frame("textured-planes-6-blended", 0), d.X, d.Y, (r, g, b), 0, "the hut's wall as in S5");
     }

@@ -1,5 +1,4 @@
 using GameApplication.Chapters.C08_TextureMapping;
-using Math_Implementation;
 using Tests.Support;
 using static Tests.Chapter08.PlanesProbe;
 
@@ -9,12 +8,6 @@ namespace Tests.Chapter08;
 [TestOf(typeof(TexturedPlanesHouses))]
 public sealed class TexturedPlanesHousesTests
 {
-    /// <summary>A point near house 1's top-left corner, where houses.png is transparent; the taxi is behind it.</summary>
-    internal static readonly Vector3 TransparentCorner = new(-0.5f + 12f / 186f, 0.5f - 12f / 326f, 0f);
-
-    /// <summary>An opaque texel: the hut's wall, right of house 2's quad.</summary>
-    internal static readonly Vector3 Wall = new(-0.5f + 150f / 186f, 0.5f - 200f / 326f, 0f);
-
     [Test]
     public void TransparentHouseTexelsAreBlackWithoutBlending()
     {
