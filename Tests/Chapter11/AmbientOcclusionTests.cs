@@ -65,4 +65,51 @@ public sealed class AmbientOcclusionTests
             Assert.That(badBoxes, Is.Zero, $"{badBoxes} of {boxes} box pixels changed: AO is only on the floor");
         });
     }
+
+    /// <summary>
+    /// Banding: on the open floor (texels at least 0.4 units from every box, where the occlusion changes smoothly)
+    /// the largest second difference between neighbouring texels, |v(i−1) − 2v(i) + v(i+1)| along rows and columns, in
+    /// grey levels. A smooth map has small ones; contour bands are steps, each a second difference as big as the step.
+    /// The map baked with 69 fixed directions for every texel measured 27 (largest step 22); the ~800 turned
+    /// per texel measure 10 (largest step 9), the curvature of the occlusion itself near the boxes.
+    /// </summary>
+    [Test]
+    public void The_ao_map_has_no_bands_on_the_open_floor()
+    {
+        var (second, first) = Banding(Asset("ao_floor.png"));
+        Assert.That(second, Is.LessThanOrEqualTo(12), $"largest second difference {second} grey levels (largest step {first})");
+    }
+
+    internal static (int Second, int First) Banding(GameFramework.Imaging.RgbaImage ao)
+    {
+        int n = ao.Width;
+        double Coord(int i) => -AmbientOcclusion.FloorHalf + (i + 0.5) * 2 * AmbientOcclusion.FloorHalf / n;
+        bool Open(int col, int row)
+        {
+            double x = Coord(col), z = Coord(row);
+            return AssetGen.SurfaceAssets.AoBoxes.All(b =>
+            {
+                double dx = Math.Max(Math.Max(b.X - x, x - (b.X + b.W)), 0), dz = Math.Max(Math.Max(b.Z - z, z - (b.Z + b.D)), 0);
+                return dx * dx + dz * dz >= 0.4 * 0.4;
+            });
+        }
+        int second = 0, first = 0;
+        for (int row = 1; row < n - 1; row++)
+            for (int col = 1; col < n - 1; col++)
+            {
+                if (!Open(col, row)) continue;
+                int v = ao[col, row].R;
+                if (Open(col - 1, row) && Open(col + 1, row))
+                {
+                    second = Math.Max(second, Math.Abs(ao[col - 1, row].R - 2 * v + ao[col + 1, row].R));
+                    first = Math.Max(first, Math.Abs(ao[col + 1, row].R - v));
+                }
+                if (Open(col, row - 1) && Open(col, row + 1))
+                {
+                    second = Math.Max(second, Math.Abs(ao[col, row - 1].R - 2 * v + ao[col, row + 1].R));
+                    first = Math.Max(first, Math.Abs(ao[col, row + 1].R - v));
+                }
+            }
+        return (second, first);
+    }
 }

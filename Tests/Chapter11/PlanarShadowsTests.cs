@@ -27,11 +27,14 @@ public sealed class PlanarShadowsTests
         var shadow = ShadowOfHead(frame);
         var light = PlanarShadows.LightAt(Seconds(frame));
         Vector3 centre = ShadowMatrix.ShadowOf(ShadowStage.FloorPlane, new Vector4(light, 1), ShadowStage.HeadPosition);
-        // Beside the shadow: across the light's direction on the floor, beyond the farthest projected vertex.
+        // Beside the shadow: the nearest lit floor in view (rings round the centre), clear of the shadow's edge, so
+        // about as far from the light as the shadow's centre.
         var across = Vector3.Normalize(Vector3.Cross(new Vector3(light.X, 0, light.Z), Vector3.UnitY));
-        float reach = shadow.Max(v => Vector3.Dot(v - centre, across));
-        Vector3 beside = centre + across * (reach + 0.3f);
-        if (MathF.Abs(beside.X) > 2.8f || MathF.Abs(beside.Z) > 2.8f) beside = centre - across * (shadow.Max(v => Vector3.Dot(centre - v, across)) + 0.3f);
+        bool LitFloor(Vector3 c) => MathF.Abs(c.X) < 2.8f && MathF.Abs(c.Z) < 2.8f && !ShadowsGeometry.Blocked(ShadowStage.HighEye, c)
+            && new[] { 0f, 0.15f, -0.15f }.All(e => !ShadowsGeometry.Blocked(c + across * e, light));
+        Vector3 beside = Enumerable.Range(1, 40).SelectMany(i => Enumerable.Range(0, 24).Select(k =>
+                centre + new Vector3(MathF.Cos(k * MathF.PI / 12), 0, MathF.Sin(k * MathF.PI / 12)) * (0.1f * i)))
+            .FirstOrDefault(LitFloor, centre);
 
         var inShadow = ShadowsGeometry.ToPixel(centre, ShadowStage.HighEye, ShadowStage.HighTarget);
         var lit = ShadowsGeometry.ToPixel(beside, ShadowStage.HighEye, ShadowStage.HighTarget);
@@ -63,5 +66,18 @@ public sealed class PlanarShadowsTests
             int dark = off.Count(p => ShadowsGeometry.Brightest(unstencilled, p) < 130);
             Assert.That(dark, Is.GreaterThan(off.Count * 3 / 4), "without the stencil the flattened head darkens the sky at the probes");
         });
+    }
+
+    /// <summary>The light is on screen in every golden frame, its marker where our projection puts it, and the
+    /// shadow lies beyond the head on the far side from it.</summary>
+    [TestCase(0)]
+    [TestCase(60)]
+    [TestCase(150)]
+    public void TheLightIsOnScreenAndTheShadowFallsAwayFromIt(int frame)
+    {
+        var image = TestRender.Frame("planar-shadows", frame);
+        var light = PlanarShadows.LightAt(Seconds(frame));
+        ShadowsGeometry.AssertLightMarkerAt(image, light, ShadowStage.HighEye, ShadowStage.HighTarget, $"planar-shadows frame {frame}");
+        ShadowsGeometry.AssertShadowFallsAwayFromTheLight(image, light, ShadowStage.HighEye, ShadowStage.HighTarget, $"planar-shadows frame {frame}");
     }
 }

@@ -11,4 +11,11 @@ public sealed class ShadowMappingTests
     [TestCase(240)]
     public void FloorIsDarkExactlyWhereTheLightIsBlocked(int frame) =>
         ShadowVolumesTests.AssertFloorDarkWhereTheLightIsBlocked("shadow-mapping", frame);
+
+    [Test]
+    public void TheLightIsOnScreenAndTheShadowFallsAwayFromIt() =>
+        ShadowVolumesTests.AssertTheLightIsOnScreenAndTheShadowFallsAwayFromIt("shadow-mapping");
+
+    [Test]
+    public void TheHeadShadowsItself() => ShadowVolumesTests.AssertTheHeadShadowsItself("shadow-mapping");
 }

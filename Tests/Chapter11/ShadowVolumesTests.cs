@@ -118,4 +118,77 @@ public sealed class ShadowVolumesTests
         Assert.That(dark.Count, Is.LessThanOrEqualTo(2),
             $"frame {frame}: {dark.Count} of {probes.Count} probes on the head's lit side are dark in the shadow volumes (is the front cap drawn?):" + Environment.NewLine + string.Join(Environment.NewLine, dark.Take(10)));
     }
+
+    /// <summary>Frame 0 (the high camera): the light's marker is where our projection puts it and the shadow falls
+    /// away from it. (At frame 240 the camera stands in the head's shadow: the head is between it and the light, so
+    /// no camera there can see the light.)</summary>
+    [Test]
+    public void TheLightIsOnScreenAndTheShadowFallsAwayFromIt() => AssertTheLightIsOnScreenAndTheShadowFallsAwayFromIt("shadow-volumes");
+
+    internal static void AssertTheLightIsOnScreenAndTheShadowFallsAwayFromIt(string sceneId)
+    {
+        var image = TestRender.Frame(sceneId, 0);
+        var (eye, target) = ShadowStage.CameraAt(0);
+        ShadowsGeometry.AssertLightMarkerAt(image, ShadowStage.FixedLight, eye, target, $"{sceneId} frame 0");
+        ShadowsGeometry.AssertShadowFallsAwayFromTheLight(image, ShadowStage.FixedLight, eye, target, $"{sceneId} frame 0");
+    }
+
+    [Test]
+    public void TheHeadShadowsItself() => AssertTheHeadShadowsItself("shadow-volumes");
+
+    /// <summary>
+    /// Self-shadowing: triangles of the head that face the light and the camera but whose light is blocked by another
+    /// part of the head (the ears, the snout, the cap — by our ray casts from points over each triangle) are as dark as the
+    /// ambient-only pass; those the light reaches are lit. At 800×600, frame 0, so the shadowed patches hold pixels.
+    /// </summary>
+    internal static void AssertTheHeadShadowsItself(string sceneId)
+    {
+        const int w = 800, h = 600;
+        var (eye, target) = ShadowStage.CameraAt(0);
+        var image = TestRender.Frame(sceneId, 0, w, h);
+        var head = ShadowsGeometry.Head;
+        var light = ShadowStage.FixedLight;
+        var shadowed = new List<string>();
+        var lit = new List<string>();
+        int shadowedDark = 0, litBright = 0;
+        for (int t = 0; t < head.TriangleCount; t++)
+        {
+            Vector3 a = head.Vertices[head.Triangles[t * 3]], b = head.Vertices[head.Triangles[t * 3 + 1]], c = head.Vertices[head.Triangles[t * 3 + 2]];
+            Vector3 n = Vector3.Cross(b - a, c - a);
+            if (n.Length < 1e-6f) continue;
+            n = Vector3.Normalize(n);
+            Vector3 p = (a + b + c) * (1.0f / 3);
+            float diffuse = Vector3.Dot(Vector3.Normalize(light - p), n);
+            if (diffuse < 0.15f || Vector3.Dot(Vector3.Normalize(eye - p), n) < 0.3f) continue;
+            // What light 0 adds to the head's red where it reaches: 0.8 × N·L × 0.95 × 255.
+            float added = 0.8f * diffuse * 0.95f * 255;
+            // Points over the triangle, just outside the surface; each with two neighbours 0.03 away, so a point on a
+            // shadow's edge is left out.
+            Vector3 e1 = Vector3.Normalize(b - a), e2 = Vector3.Normalize(Vector3.Cross(n, e1));
+            for (float u = 0.1f; u < 0.95f; u += 0.2f)
+                for (float v = 0.1f; u + v < 0.95f; v += 0.2f)
+                {
+                    Vector3 q = a + (b - a) * u + (c - a) * v + n * 0.01f;
+                    if (ShadowsGeometry.Blocked(eye, q)) continue;
+                    var near = new[] { q, q + e1 * 0.03f, q - e1 * 0.03f, q + e2 * 0.03f, q - e2 * 0.03f };
+                    int blocked = near.Count(x => ShadowsGeometry.Blocked(x, light));
+                    if (blocked != 0 && blocked != near.Length) continue;
+                    var pixel = ShadowsGeometry.ToPixel(q, eye, target, w, h);
+                    int red = image[pixel.X, pixel.Y].R;
+                    if (blocked > 0) { shadowed.Add($"{q} pixel {pixel} red {red}"); if (red < AmbientHeadRed + 0.4f * added) shadowedDark++; }
+                    else { lit.Add($"{q} pixel {pixel} red {red}"); if (red > AmbientHeadRed + 0.6f * added) litBright++; }
+                }
+        }
+        Assert.That(shadowed, Has.Count.GreaterThanOrEqualTo(8), $"{sceneId}: points facing the light that the head itself hides from it ({shadowed.Count}, lit {lit.Count})");
+        Assert.That(lit, Has.Count.GreaterThan(50), $"{sceneId}: points the light reaches");
+        Assert.Multiple(() =>
+        {
+            Assert.That(shadowedDark, Is.GreaterThanOrEqualTo(shadowed.Count * 8 / 10),
+                $"{sceneId}: the head's self-shadowed triangles are ambient-dark (red about {AmbientHeadRed}):" + Environment.NewLine + string.Join(Environment.NewLine, shadowed));
+            Assert.That(litBright, Is.GreaterThanOrEqualTo(lit.Count * 9 / 10), $"{sceneId}: the lit ones are bright");
+        });
+    }
+
+    /// <summary>The head's red under the ambient alone: 0.3 × 0.95 × 255.</summary>
+    const int AmbientHeadRed = 73;
 }

@@ -61,6 +61,53 @@ static class ShadowsGeometry
         return near <= far && far > 0 ? MathF.Max(near, 0) : null;
     }
 
+    /// <summary>The light's marker is drawn where our projection of the light lands: the 3×3 pixels there are its
+    /// unlit yellow.</summary>
+    public static void AssertLightMarkerAt(RgbaImage image, Vector3 light, Vector3 eye, Vector3 target, string what)
+    {
+        var (x, y) = ToPixel(light, eye, target, image.Width, image.Height);
+        Assert.That(x >= 1 && y >= 1 && x < image.Width - 1 && y < image.Height - 1, Is.True, $"{what}: the light {light} projects to ({x},{y}), inside the frame");
+        var (mr, mg, mb) = ShadowStage.MarkerColour;
+        for (int dy = -1; dy <= 1; dy++)
+            for (int dx = -1; dx <= 1; dx++)
+            {
+                var (r, g, b, _) = image[x + dx, y + dy];
+                Assert.That(Math.Abs(r - mr * 255) <= 3 && Math.Abs(g - mg * 255) <= 3 && Math.Abs(b - mb * 255) <= 3, Is.True,
+                    $"{what}: pixel ({x + dx},{y + dy}) at the light {light} is the marker's yellow, got ({r},{g},{b})");
+            }
+    }
+
+    /// <summary>
+    /// The cue "the shadow falls away from the light": floor points beyond the head on the far side from the light
+    /// (around where the shadow matrix puts the head's centre) that our ray casts find in shadow are darker in the
+    /// picture than the floor points mirrored through the head's foot, on the light's side, that the light reaches.
+    /// </summary>
+    public static void AssertShadowFallsAwayFromTheLight(RgbaImage image, Vector3 light, Vector3 eye, Vector3 target, string what)
+    {
+        var foot = new Vector3(ShadowStage.HeadPosition.X, 0, ShadowStage.HeadPosition.Z);
+        Vector3 away = ShadowMatrix.ShadowOf(ShadowStage.FloorPlane, new Vector4(light, 1), ShadowStage.HeadPosition) - foot;
+        var across = Vector3.Normalize(Vector3.Cross(away, Vector3.UnitY));
+        var far = new List<int>();
+        var near = new List<int>();
+        for (float k = 0.6f; k <= 1.31f; k += 0.1f)
+            for (float side = -0.4f; side <= 0.41f; side += 0.2f)
+                foreach (int sign in new[] { 1, -1 })
+                {
+                    Vector3 p = foot + away * (sign * k) + across * side;
+                    if (MathF.Abs(p.X) > ShadowStage.FloorHalfSize - 0.1f || MathF.Abs(p.Z) > ShadowStage.FloorHalfSize - 0.1f) continue;
+                    if (Blocked(eye, p)) continue;
+                    var pixel = ToPixel(p, eye, target, image.Width, image.Height);
+                    if (pixel.X < 0 || pixel.Y < 0 || pixel.X >= image.Width || pixel.Y >= image.Height) continue;
+                    bool shadowed = Blocked(p, light);
+                    if (sign > 0 && shadowed) far.Add(Brightest(image, pixel));
+                    if (sign < 0 && !shadowed) near.Add(Brightest(image, pixel));
+                }
+        Assert.That(far, Has.Count.GreaterThanOrEqualTo(3), $"{what}: floor points in the shadow beyond the head, away from the light {light}");
+        Assert.That(near, Has.Count.GreaterThanOrEqualTo(3), $"{what}: lit floor points on the light's side of the head");
+        Assert.That(far.Max(), Is.LessThan(near.Min() * 0.75f),
+            $"{what}: the floor away from the light (brightest {far.Max()} of {far.Count}) is in shadow, the floor towards it (darkest {near.Min()} of {near.Count}) is lit");
+    }
+
     public static int Brightest(RgbaImage image, (int X, int Y) p)
     {
         var (r, g, b, _) = image[p.X, p.Y];

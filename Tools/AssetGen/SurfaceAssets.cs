@@ -23,6 +23,7 @@ public static class SurfaceAssets
         ("ao_floor.png", AmbientOcclusionFloor(), false),
         ("fire.png", Fire(), true),
         ("tree.png", Tree(), true),
+        .. SkyFaces.Select(f => (f.Name, SkyFace(f.Forward, f.Up, f.Label), false)),
     ];
 
     // ---- noise ------------------------------------------------------------------------------------------
@@ -254,23 +255,30 @@ public static class SurfaceAssets
     public const double FloorHalf = 4;
     const int AoSize = 128;
 
+    /// <summary>Directions per texel of the AO map: a <see cref="AoGrid"/>² grid over the unit disc, the cells
+    /// inside it (about 800).</summary>
+    public const int AoGrid = 32;
+
     /// <summary>
     /// 128x128 ambient-occlusion map of the floor [−4, 4]² (texel column = x, row = z, row 0 at z = −4): for each
     /// texel, the cosine-weighted fraction of the sky hemisphere not hidden by a box within 3 units. White =
     /// open, dark = occluded (next to and under the boxes).
+    /// <para>The directions are the cells of a 32×32 grid over the unit disc, each jittered inside its cell and
+    /// lifted onto the hemisphere (Malley's method: cosine-weighted), about 800 of them, and every texel turns the
+    /// whole set about the vertical by its own seeded angle. With one fixed set for every texel (the first version
+    /// had 69) neighbouring texels lose the same directions behind a box edge at the same distance, and the map
+    /// shows contour bands; turned per texel, the steps become a fine grain below one grey level.</para>
     /// </summary>
     public static RgbaImage AmbientOcclusionFloor()
     {
-        // Fixed directions over the hemisphere: a 9x9 grid on the upper cube faces' projection, normalised.
         var directions = new List<(double X, double Y, double Z)>();
-        for (int i = 0; i < 9; i++)
-            for (int j = 0; j < 9; j++)
+        for (int i = 0; i < AoGrid; i++)
+            for (int j = 0; j < AoGrid; j++)
             {
-                double dx = (i - 4) / 4.0, dz = (j - 4) / 4.0;
+                double dx = (i + Hash(i, j, 81)) * 2 / AoGrid - 1, dz = (j + Hash(i, j, 82)) * 2 / AoGrid - 1;
                 double r2 = dx * dx + dz * dz;
                 if (r2 > 1) continue;
-                // A point of the unit disc lifted onto the hemisphere: cosine-weighted (Malley's method).
-                directions.Add((dx, Math.Sqrt(1 - r2), dz));
+                directions.Add((dx, Math.Sqrt(1 - r2), dz)); // already unit length
             }
         var image = new RgbaImage(AoSize, AoSize);
         for (int row = 0; row < AoSize; row++)
@@ -280,11 +288,29 @@ public static class SurfaceAssets
                 int open = 0;
                 bool under = AoBoxes.Any(b => x >= b.X && x <= b.X + b.W && z >= b.Z && z <= b.Z + b.D);
                 if (!under)
+                {
+                    // The texel's turn about Y as a unit (cos, sin) pair from two seeded numbers, without trigonometry.
+                    double c, s, l2;
+                    int k = 0;
+                    do
+                    {
+                        c = Hash(col, row, 83 + k) * 2 - 1;
+                        s = Hash(col, row, 183 + k) * 2 - 1;
+                        l2 = c * c + s * s;
+                        k++;
+                    } while (l2 > 1 || l2 < 0.01);
+                    double length = Math.Sqrt(l2);
+                    c /= length;
+                    s /= length;
                     foreach (var d in directions)
                     {
-                        double length = Math.Sqrt(d.X * d.X + d.Y * d.Y + d.Z * d.Z);
-                        if (!AoBoxes.Any(b => RayHitsBox(x, z, d.X / length, d.Y / length, d.Z / length, b, 3))) open++;
+                        double dx = c * d.X - s * d.Z, dz = s * d.X + c * d.Z;
+                        bool hidden = false;
+                        foreach (var b in AoBoxes)
+                            if (RayHitsBox(x, z, dx, d.Y, dz, b, 3)) { hidden = true; break; }
+                        if (!hidden) open++;
                     }
+                }
                 byte v = Byte(0.15 + 0.85 * open / directions.Count);
                 image[col, row] = (v, v, v, 255);
             }
@@ -305,6 +331,109 @@ public static class SurfaceAssets
             return near <= far;
         }
         return Slab(x, dx, b.X, b.X + b.W) && Slab(0, dy, 0, b.H) && Slab(z, dz, b.Z, b.Z + b.D);
+    }
+
+    // ---- the sky cube map ---------------------------------------------------------------------------------
+
+    /// <summary>The six faces of the cube-map-sky scene in GL's order (+X, −X, +Y, −Y, +Z, −Z), each with the
+    /// direction it looks along and the direction its rows run down (GL's cube-map layout: texel (x, y) of a face
+    /// is the direction forward + s·right + t·down, right = forward × down, s and t from −1 to 1).</summary>
+    public static readonly (string Name, (double X, double Y, double Z) Forward, (double X, double Y, double Z) Up, string Label)[] SkyFaces =
+    [
+        ("sky_posx.png", (1, 0, 0), (0, -1, 0), "+X"),
+        ("sky_negx.png", (-1, 0, 0), (0, -1, 0), "-X"),
+        ("sky_posy.png", (0, 1, 0), (0, 0, 1), "+Y"),
+        ("sky_negy.png", (0, -1, 0), (0, 0, -1), "-Y"),
+        ("sky_posz.png", (0, 0, 1), (0, -1, 0), "+Z"),
+        ("sky_negz.png", (0, 0, -1), (0, -1, 0), "-Z"),
+    ];
+
+    public const int SkySize = 128;
+
+    /// <summary>The colour of the faces' names: a red nothing else in the sky has.</summary>
+    public static readonly (byte R, byte G, byte B) LetterColour = (230, 31, 26);
+
+    /// <summary>Where the sky's sun is: up 33°, behind the cube-map scenes' camera and to its right.</summary>
+    public static readonly (double X, double Y, double Z) SunDirection = Unit(0.45, 0.6, 0.75);
+
+    /// <summary>The sun's disc: directions within about 6.5° of <see cref="SunDirection"/> (cosine above this).</summary>
+    public const double SunDisc = 0.9935;
+
+    static (double X, double Y, double Z) Unit(double x, double y, double z)
+    {
+        double l = Math.Sqrt(x * x + y * y + z * z);
+        return (x / l, y / l, z / l);
+    }
+
+    static (double X, double Y, double Z) Cross((double X, double Y, double Z) a, (double X, double Y, double Z) b) =>
+        (a.Y * b.Z - a.Z * b.Y, a.Z * b.X - a.X * b.Z, a.X * b.Y - a.Y * b.X);
+
+    static double Dot((double X, double Y, double Z) a, (double X, double Y, double Z) b) => a.X * b.X + a.Y * b.Y + a.Z * b.Z;
+
+    /// <summary>
+    /// One 128x128 face of the sky, each texel coloured by the direction it stands for, so the six faces join
+    /// without seams: above the horizon a blue gradient with clouds and the sun, below it a brown ground of 1-unit
+    /// checks (a plane one unit down, fading into the distance), and the face's own name ("+X" … "−Z") in big
+    /// red letters on the ground of the side faces and in the middle of the top and bottom ones. The letters are
+    /// stored as they read from <b>inside</b> the cube (mirrored in the picture file), so the sky box shows them
+    /// the right way round and a mirror shows them reversed, as mirrors do.
+    /// </summary>
+    public static RgbaImage SkyFace((double X, double Y, double Z) forward, (double X, double Y, double Z) up, string label)
+    {
+        var right = Cross(forward, up);
+        // The viewer reading the label: facing the face with the world's up (the sides), or facing −Z while
+        // looking up or down (the top and bottom). Its right and down, in world directions.
+        bool side = forward.Y == 0;
+        var viewerDown = side ? (0.0, -1.0, 0.0) : (0.0, 0.0, 1.0);
+        var viewerRight = Cross(forward, (-viewerDown.Item1, -viewerDown.Item2, -viewerDown.Item3));
+        const double cell = 0.08;                                  // one font cell, in face units (2 across)
+        double labelWidth = (6 * label.Length - 1) * cell, labelTop = side ? 0.08 : -3.5 * cell;
+        var image = new RgbaImage(SkySize, SkySize);
+        for (int y = 0; y < SkySize; y++)
+            for (int x = 0; x < SkySize; x++)
+            {
+                double s = (x + 0.5) / SkySize * 2 - 1, t = (y + 0.5) / SkySize * 2 - 1;
+                var d = Unit(forward.X + s * right.X + t * up.X, forward.Y + s * right.Y + t * up.Y, forward.Z + s * right.Z + t * up.Z);
+                double r, g, b;
+                if (d.Y >= 0)
+                {
+                    (r, g, b) = (0.95 - 0.75 * d.Y, 0.85 - 0.45 * d.Y, 0.7 + 0.3 * d.Y);   // horizon glow to deep blue
+                    if (d.Y > 0.04)
+                    {
+                        // Clouds on a plane above: value noise of the point where the ray meets it, thinning to the horizon.
+                        double cx = d.X / d.Y * 1.5 + 100, cz = d.Z / d.Y * 1.5 + 100;
+                        double n = (4 * Noise(cx, cz, 64, 91) + 2 * Noise(cx * 2, cz * 2, 128, 92) + Noise(cx * 4, cz * 4, 256, 93)) / 7;
+                        double cloud = Math.Clamp((n - 0.52) * 5, 0, 1) * Math.Clamp((d.Y - 0.04) * 6, 0, 1);
+                        (r, g, b) = (r + (0.97 - r) * cloud, g + (0.97 - g) * cloud, b + (0.98 - b) * cloud);
+                    }
+                    double sun = Dot(d, SunDirection);
+                    if (sun > SunDisc) (r, g, b) = (1.0, 0.97, 0.75);
+                    else if (sun > 0.97)
+                    {
+                        double glow = (sun - 0.97) / (SunDisc - 0.97);
+                        glow *= glow;
+                        (r, g, b) = (r + (1 - r) * glow, g + (0.95 - g) * glow, b + (0.7 - b) * glow);
+                    }
+                }
+                else
+                {
+                    // A plane one unit down in 1-unit checks, fading to their mean colour past 6 units (no moiré).
+                    double gx = d.X / -d.Y, gz = d.Z / -d.Y, distance = Math.Sqrt(gx * gx + gz * gz);
+                    double check = (Math.Floor(gx) + Math.Floor(gz)) % 2 == 0 ? 1 : -1;
+                    double fade = Math.Clamp((12 - distance) / 6, 0, 1);
+                    double v = 0.5 + 0.5 * check * fade;
+                    (r, g, b) = (0.36 + 0.12 * v, 0.23 + 0.08 * v, 0.1 + 0.05 * v);
+                }
+                // The face's name, in font cells of the reading viewer's right and down.
+                double a = s * Dot(right, viewerRight) + t * Dot(up, viewerRight);
+                double down = s * Dot(right, viewerDown) + t * Dot(up, viewerDown);
+                int col = (int)Math.Floor((a + labelWidth / 2) / cell), row = (int)Math.Floor((down - labelTop) / cell);
+                if (col >= 0 && row >= 0 && row < 7 && col < 6 * label.Length && col % 6 < 5
+                    && Font.Glyph(label[col / 6])[row][col % 6] == '#')
+                    (r, g, b) = (LetterColour.R / 255.0, LetterColour.G / 255.0, LetterColour.B / 255.0);
+                image[x, y] = (Byte(r), Byte(g), Byte(b), 255);
+            }
+        return image;
     }
 
     // ---- sprites ------------------------------------------------------------------------------------------

@@ -1,4 +1,5 @@
 using GameFramework;
+using GameFramework.Imaging;
 using Math_Implementation;
 using OpenTK.Graphics.OpenGL;
 
@@ -14,9 +15,10 @@ namespace GameApplication.Chapters.C11_AdvancedTopics;
 /// <c>CopyTexSubImage2D</c>. Then the ball is drawn with <c>TexGen</c> <c>ReflectionMap</c> on s, t and r: GL
 /// reflects the view direction about each vertex normal, in eye space; the texture matrix turns that back into
 /// world directions (the inverse of the view's rotation), and the cube map returns what lies that way.</para>
-/// <para>Static (<c>cube-map-sky</c>): the simpler case, six images made once — here a sky computed from each
-/// texel's direction (blue above, a bright horizon, brown ground), so the faces join without seams — drawn as a
-/// sky box and reflected in the ball. The dynamic scene draws the same sky box behind its cubes, in every one
+/// <para>Static (<c>cube-map-sky</c>): the simpler case, six pictures loaded once (<c>Assets/sky_*.png</c>,
+/// drawn by <c>Tools/AssetGen</c> from each texel's direction so the faces join without seams: clouds and a sun
+/// above the horizon, a checked ground below it, and each face's name in big letters) — drawn as a sky box and
+/// reflected in the ball: the ball shows the sky behind the camera, "+Z" reversed as in any mirror. The dynamic scene draws the same sky box behind its cubes, in every one
 /// of the six views too.</para>
 /// </summary>
 public class CubeMapReflections(bool dynamic = true) : Game
@@ -52,15 +54,16 @@ public class CubeMapReflections(bool dynamic = true) : Game
         return cubes.ToArray();
     }
 
-    /// <summary>The face targets in GL's order, with the direction each looks along and its up vector.</summary>
-    static readonly (TextureTarget Face, Vector3 Forward, Vector3 Up)[] Faces =
+    /// <summary>The face targets in GL's order, with the direction each looks along, its up vector, and the sky's
+    /// picture for it (<c>Tools/AssetGen</c> draws them in this layout).</summary>
+    static readonly (TextureTarget Face, Vector3 Forward, Vector3 Up, string Sky)[] Faces =
     [
-        (TextureTarget.TextureCubeMapPositiveX, new Vector3(1, 0, 0), new Vector3(0, -1, 0)),
-        (TextureTarget.TextureCubeMapNegativeX, new Vector3(-1, 0, 0), new Vector3(0, -1, 0)),
-        (TextureTarget.TextureCubeMapPositiveY, new Vector3(0, 1, 0), new Vector3(0, 0, 1)),
-        (TextureTarget.TextureCubeMapNegativeY, new Vector3(0, -1, 0), new Vector3(0, 0, -1)),
-        (TextureTarget.TextureCubeMapPositiveZ, new Vector3(0, 0, 1), new Vector3(0, -1, 0)),
-        (TextureTarget.TextureCubeMapNegativeZ, new Vector3(0, 0, -1), new Vector3(0, -1, 0)),
+        (TextureTarget.TextureCubeMapPositiveX, new Vector3(1, 0, 0), new Vector3(0, -1, 0), "Assets/sky_posx.png"),
+        (TextureTarget.TextureCubeMapNegativeX, new Vector3(-1, 0, 0), new Vector3(0, -1, 0), "Assets/sky_negx.png"),
+        (TextureTarget.TextureCubeMapPositiveY, new Vector3(0, 1, 0), new Vector3(0, 0, 1), "Assets/sky_posy.png"),
+        (TextureTarget.TextureCubeMapNegativeY, new Vector3(0, -1, 0), new Vector3(0, 0, -1), "Assets/sky_negy.png"),
+        (TextureTarget.TextureCubeMapPositiveZ, new Vector3(0, 0, 1), new Vector3(0, -1, 0), "Assets/sky_posz.png"),
+        (TextureTarget.TextureCubeMapNegativeZ, new Vector3(0, 0, -1), new Vector3(0, -1, 0), "Assets/sky_negz.png"),
     ];
 
     public override void Initialize()
@@ -81,33 +84,14 @@ public class CubeMapReflections(bool dynamic = true) : Game
         GL.TexParameter(TextureTarget.TextureCubeMap, TextureParameterName.TextureWrapS, (int)TextureWrapMode.ClampToEdge);
         GL.TexParameter(TextureTarget.TextureCubeMap, TextureParameterName.TextureWrapT, (int)TextureWrapMode.ClampToEdge);
         GL.TexParameter(TextureTarget.TextureCubeMap, TextureParameterName.TextureWrapR, (int)TextureWrapMode.ClampToEdge);
-        foreach (var (face, forward, up) in Faces)
+        foreach (var (face, _, _, picture) in Faces)
         {
-            if (sky) GL.TexImage2D(face, 0, PixelInternalFormat.Rgb8, FaceSize, FaceSize, 0, PixelFormat.Rgb, PixelType.UnsignedByte, SkyFace(forward, up));
+            // The picture's top row is the face's first row (t = −1), as GL lays cube-map faces out.
+            if (sky) GL.TexImage2D(face, 0, PixelInternalFormat.Rgb8, FaceSize, FaceSize, 0, PixelFormat.Rgba, PixelType.UnsignedByte, Png.Read(AssetPaths.Full(picture)).Pixels);
             else GL.TexImage2D(face, 0, PixelInternalFormat.Rgb8, FaceSize, FaceSize, 0, PixelFormat.Rgb, PixelType.UnsignedByte, IntPtr.Zero);
         }
         GL.BindTexture(TextureTarget.TextureCubeMap, 0);
         return texture;
-    }
-
-    /// <summary>One face of the static sky: each texel coloured by the direction it stands for.</summary>
-    static byte[] SkyFace(Vector3 forward, Vector3 up)
-    {
-        Vector3 right = Vector3.Cross(forward, up);
-        var pixels = new byte[FaceSize * FaceSize * 3];
-        for (int y = 0; y < FaceSize; y++)
-            for (int x = 0; x < FaceSize; x++)
-            {
-                // Texel (x, y) of the face is the direction forward + s·right + t·up, s and t in −1..1.
-                float s = (x + 0.5f) / FaceSize * 2 - 1, t = (y + 0.5f) / FaceSize * 2 - 1;
-                Vector3 d = Vector3.Normalize(forward + right * s + up * t);
-                (float r, float g, float b) c = d.Y >= 0
-                    ? (0.95f - 0.75f * d.Y, 0.85f - 0.45f * d.Y, 0.7f + 0.3f * d.Y)   // horizon glow to deep blue
-                    : (0.45f + 0.2f * d.Y, 0.3f + 0.15f * d.Y, 0.15f);               // brown ground
-                int i = (y * FaceSize + x) * 3;
-                pixels[i] = (byte)(c.r * 255); pixels[i + 1] = (byte)(c.g * 255); pixels[i + 2] = (byte)(c.b * 255);
-            }
-        return pixels;
     }
 
     public override void Update(float dTime) => time += dTime;
@@ -134,7 +118,7 @@ public class CubeMapReflections(bool dynamic = true) : Game
         GL.LoadMatrix(Matrix4.Perspective(90.0f, 1.0f, 0.1f, 100.0f).OpenGL);
         GL.MatrixMode(MatrixMode.Modelview);
         GL.BindTexture(TextureTarget.TextureCubeMap, cubeMap);
-        foreach (var (face, forward, up) in Faces)
+        foreach (var (face, forward, up, _) in Faces)
         {
             GL.Clear(ClearBufferMask.ColorBufferBit | ClearBufferMask.DepthBufferBit);
             GL.LoadMatrix(Matrix4.LookAt(Vector3.Zero, forward, up).OpenGL);

@@ -10,7 +10,8 @@ namespace GameApplication.Chapters.C11_AdvancedTopics;
 /// "tangent" space: X along the picture's right, Y up the picture, Z out of it). The light's direction in
 /// that same space goes into the primary colour, encoded the same way, and the texture combiner
 /// <c>GL_DOT3_RGB</c> (ARB_texture_env_dot3) computes 4·((N − ½)·(L − ½)) = N·L for every pixel: the
-/// diffuse term, per pixel. A second unit multiplies in the brick colours.
+/// diffuse term, per pixel. A second unit adds the ambient (a constant colour, <c>GL_ADD</c>), a third
+/// multiplies in the brick colours: (N·L + ambient) × brick, as GL's own lighting does per vertex.
 /// Left: DOT3 bump mapping, the bevels of the bricks catch the light as it circles. Right: the same
 /// textured quad lit per vertex by GL's lighting with its one normal: flat, whatever the light does.
 /// For a flat quad facing the screen, tangent space is screen space; on a curved mesh each vertex
@@ -20,6 +21,10 @@ public sealed class NormalMapping : Game
 {
     /// <summary>The light's height above the surface, in degrees.</summary>
     public const float Elevation = 35f;
+
+    /// <summary>The light from everywhere, on both quads: without it a bevel facing away from the light is black,
+    /// with it the bricks' colour shows there and the bevels read on the dark side too.</summary>
+    public const float Ambient = 0.3f;
 
     int normalMap = -1, bricks = -1;
     float seconds;
@@ -71,8 +76,18 @@ public sealed class NormalMapping : Game
         GL.TexEnv(TextureEnvTarget.TextureEnv, TextureEnvParameter.CombineRgb, (int)TextureEnvModeCombine.Dot3Rgb);
         GL.TexEnv(TextureEnvTarget.TextureEnv, TextureEnvParameter.Source0Rgb, (int)TextureEnvModeSource.Texture);
         GL.TexEnv(TextureEnvTarget.TextureEnv, TextureEnvParameter.Src1Rgb, (int)TextureEnvModeSource.PrimaryColor);
-        // Unit 1: the bricks' colour times N·L from unit 0 (plain Modulate: previous × texture).
+        // Unit 1: N·L + the ambient, a constant colour (ADD(previous, constant)). A unit runs only with a texture
+        // enabled, so the bricks are bound here too; this stage does not read them.
         GL.ActiveTexture(TextureUnit.Texture1);
+        GL.Enable(EnableCap.Texture2D);
+        GL.BindTexture(TextureTarget.Texture2D, TextureManager.Instance.GetGLHandle(bricks));
+        GL.TexEnv(TextureEnvTarget.TextureEnv, TextureEnvParameter.TextureEnvMode, (int)TextureEnvMode.Combine);
+        GL.TexEnv(TextureEnvTarget.TextureEnv, TextureEnvParameter.CombineRgb, (int)TextureEnvModeCombine.Add);
+        GL.TexEnv(TextureEnvTarget.TextureEnv, TextureEnvParameter.Source0Rgb, (int)TextureEnvModeSource.Previous);
+        GL.TexEnv(TextureEnvTarget.TextureEnv, TextureEnvParameter.Src1Rgb, (int)TextureEnvModeSource.Constant);
+        GL.TexEnv(TextureEnvTarget.TextureEnv, TextureEnvParameter.TextureEnvColor, new[] { Ambient, Ambient, Ambient, 1f });
+        // Unit 2: the bricks' colour times that (plain Modulate: previous × texture).
+        GL.ActiveTexture(TextureUnit.Texture2);
         GL.Enable(EnableCap.Texture2D);
         GL.BindTexture(TextureTarget.Texture2D, TextureManager.Instance.GetGLHandle(bricks));
         GL.TexEnv(TextureEnvTarget.TextureEnv, TextureEnvParameter.TextureEnvMode, (int)TextureEnvMode.Modulate);
@@ -85,11 +100,17 @@ public sealed class NormalMapping : Game
         {
             GL.MultiTexCoord2(TextureUnit.Texture0, u, v);
             GL.MultiTexCoord2(TextureUnit.Texture1, u, v);
+            GL.MultiTexCoord2(TextureUnit.Texture2, u, v);
             GL.Vertex2(left + u * size, top + v * size);
         }
         GL.End();
 
         // Back to one unit with Modulate.
+        GL.BindTexture(TextureTarget.Texture2D, 0);
+        GL.Disable(EnableCap.Texture2D);
+        GL.ActiveTexture(TextureUnit.Texture1);
+        GL.TexEnv(TextureEnvTarget.TextureEnv, TextureEnvParameter.TextureEnvColor, new[] { 0f, 0f, 0f, 0f });
+        GL.TexEnv(TextureEnvTarget.TextureEnv, TextureEnvParameter.TextureEnvMode, (int)TextureEnvMode.Modulate);
         GL.BindTexture(TextureTarget.Texture2D, 0);
         GL.Disable(EnableCap.Texture2D);
         GL.ActiveTexture(TextureUnit.Texture0);
@@ -102,7 +123,7 @@ public sealed class NormalMapping : Game
         // Eye space here is pixel space: x right, y down the screen, z towards the viewer.
         GL.Light(LightName.Light0, LightParameter.Position, new[] { light.X, -light.Y, light.Z, 0f });
         GL.Light(LightName.Light0, LightParameter.Ambient, new[] { 0f, 0f, 0f, 1f });
-        GL.LightModel(LightModelParameter.LightModelAmbient, new[] { 0f, 0f, 0f, 1f });
+        GL.LightModel(LightModelParameter.LightModelAmbient, new[] { Ambient, Ambient, Ambient, 1f }); // the same ambient
         GL.Material(MaterialFace.FrontAndBack, MaterialParameter.AmbientAndDiffuse, new[] { 1f, 1f, 1f, 1f });
         (left, top, size) = Quad(1, Width, Height);
         GL.Begin(PrimitiveType.Quads);

@@ -22,11 +22,12 @@ public class PlanarShadows(bool useStencil = true) : Game
     public bool UseStencil { get; private set; } = useStencil;
     float time;
 
-    /// <summary>The light at a time: 3.2 units out, 4.5 up, going round.</summary>
+    /// <summary>The light at a time: 3.2 units out, 3.4 up (low enough to stay in the camera's view all round),
+    /// going round.</summary>
     public static Vector3 LightAt(float seconds)
     {
         float a = (30.0f + 45.0f * seconds) * MathF.PI / 180.0f;
-        return new Vector3(3.2f * MathF.Sin(a), 4.5f, 3.2f * MathF.Cos(a));
+        return new Vector3(3.2f * MathF.Sin(a), 3.4f, 3.2f * MathF.Cos(a));
     }
 
     public override void Initialize()

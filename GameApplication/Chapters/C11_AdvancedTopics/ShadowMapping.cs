@@ -33,7 +33,9 @@ public class ShadowMapping(bool polygonOffset = true, int mapSize = 0) : Game
     int depthTexture;
     float time;
 
-    public const float LightFieldOfView = 80.0f, LightNear = 2.0f, LightFar = 20.0f;
+    /// <summary>Wide enough for every caster; the floor under the light reaches outside the map, where the
+    /// border (depth 1) compares as lit — right, since no caster is outside the light's view.</summary>
+    public const float LightFieldOfView = 100.0f, LightNear = 1.0f, LightFar = 20.0f;
     public static Matrix4 LightView => Matrix4.LookAt(ShadowStage.FixedLight, new Vector3(0, 0, 0), Vector3.UnitY);
     public static Matrix4 LightProjection => Matrix4.Perspective(LightFieldOfView, 1.0f, LightNear, LightFar);
 
@@ -59,8 +61,10 @@ public class ShadowMapping(bool polygonOffset = true, int mapSize = 0) : Game
         // Nearest: each texel is a yes/no, and its square edges are the aliasing the book shows.
         GL.TexParameter(TextureTarget.Texture2D, TextureParameterName.TextureMinFilter, (int)TextureMinFilter.Nearest);
         GL.TexParameter(TextureTarget.Texture2D, TextureParameterName.TextureMagFilter, (int)TextureMagFilter.Nearest);
-        GL.TexParameter(TextureTarget.Texture2D, TextureParameterName.TextureWrapS, (int)TextureWrapMode.ClampToEdge);
-        GL.TexParameter(TextureTarget.Texture2D, TextureParameterName.TextureWrapT, (int)TextureWrapMode.ClampToEdge);
+        // Outside the light's view the border is the farthest depth, 1: lit (GL 1.3 border clamp).
+        GL.TexParameter(TextureTarget.Texture2D, TextureParameterName.TextureWrapS, (int)TextureWrapMode.ClampToBorder);
+        GL.TexParameter(TextureTarget.Texture2D, TextureParameterName.TextureWrapT, (int)TextureWrapMode.ClampToBorder);
+        GL.TexParameter(TextureTarget.Texture2D, TextureParameterName.TextureBorderColor, new[] { 1.0f, 1.0f, 1.0f, 1.0f });
         // ARB_shadow: compare the texture coordinate r with the stored depth instead of returning it.
         GL.TexParameter(TextureTarget.Texture2D, TextureParameterName.TextureCompareMode, (int)TextureCompareMode.CompareRToTexture);
         GL.TexParameter(TextureTarget.Texture2D, TextureParameterName.TextureCompareFunc, (int)All.Lequal);

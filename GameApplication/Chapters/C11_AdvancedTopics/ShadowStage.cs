@@ -19,15 +19,17 @@ public sealed class ShadowStage
     public static readonly Vector3 PillarCentre = new(-1.5f, 0.5f, 0.9f);
     public static readonly Vector3 PillarHalfSize = new(0.3f, 0.5f, 0.3f);
 
-    /// <summary>The light of the volume and shadow-map scenes: up, to the right and behind; the head's left ear
-    /// shades the pillar's top.</summary>
-    public static readonly Vector3 FixedLight = new(3.0f, 5.5f, -1.5f);
+    /// <summary>The light of the volume and shadow-map scenes: up and to the right, low enough to be in the high
+    /// camera's view (its marker near the top of the frame), so the shadows are seen falling away from it — the
+    /// head's to the left over the pillar. It lights the face from the side (not edge-on), so the ears and the
+    /// snout shadow the head itself.</summary>
+    public static readonly Vector3 FixedLight = new(2.2f, 3.6f, 0.0f);
 
     public static readonly Vector3 HighEye = new(0, 4.2f, 6.5f);
     public static readonly Vector3 HighTarget = new(0, 0.5f, 0);
     /// <summary>Down in the head's shadow, looking out over the lit floor (the z-fail case).</summary>
-    public static readonly Vector3 LowEye = new(-0.6f, 0.45f, 0.1f);
-    public static readonly Vector3 LowTarget = new(1.2f, 0.0f, 3.0f);
+    public static readonly Vector3 LowEye = new(-1.1f, 0.45f, -0.3f);
+    public static readonly Vector3 LowTarget = new(1.8f, 0.0f, 2.8f);
 
     public const float FieldOfView = 60.0f, Near = 0.1f, Far = 100.0f;
 
@@ -107,14 +109,18 @@ public sealed class ShadowStage
         GL.PopMatrix();
     }
 
-    /// <summary>A small unlit yellow ball where the light is (it casts no shadow).</summary>
+    /// <summary>The colour of the light's marker.</summary>
+    public static readonly (float R, float G, float B) MarkerColour = (1.0f, 0.95f, 0.3f);
+
+    /// <summary>A small unlit yellow ball where the light is (it casts no shadow), so the picture shows where the
+    /// shadows fall from.</summary>
     public static void DrawLightMarker(Vector3 light)
     {
         GL.Disable(EnableCap.Lighting);
         GL.PushMatrix();
         GL.Translate(light.X, light.Y, light.Z);
         GL.Scale(0.12f, 0.12f, 0.12f);
-        GL.Color3(1.0f, 0.95f, 0.3f);
+        GL.Color3(MarkerColour.R, MarkerColour.G, MarkerColour.B);
         Primitives.DrawSphere(1);
         GL.PopMatrix();
         GL.Enable(EnableCap.Lighting);
