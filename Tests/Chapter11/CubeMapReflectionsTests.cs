@@ -22,36 +22,29 @@ public sealed class CubeMapReflectionsTests
         var projection = Matrix4.Perspective(CubeMapReflections.FieldOfView, W / (float)H, 0.1f, 100);
         var image = TestRender.Frame("cube-map", frame, W, H);
         var hits = new Dictionary<int, (int Seen, int Right)>();
-        for (int i = 0; i < 200; i++)
-            for (int j = 1; j < 100; j++)
+        foreach (var (p, r) in BallPoints(200, -0.2f))
+        {
+            // The cube map holds what the ball's centre sees: the ray starts there. Only hits well inside a cube count.
+            int hit = -1;
+            float nearest = float.MaxValue;
+            for (int c = 0; c < cubes.Length; c++)
             {
-                float phi = i * MathF.PI * 2 / 200, theta = j * MathF.PI / 100;
-                var n = new Vector3(MathF.Sin(theta) * MathF.Cos(phi), MathF.Cos(theta), MathF.Sin(theta) * MathF.Sin(phi));
-                Vector3 p = n * CubeMapReflections.BallRadius;
-                Vector3 d = Vector3.Normalize(p - CubeMapReflections.Eye);
-                if (Vector3.Dot(d, n) > -0.2f) continue; // facing the eye, not at the rim
-                Vector3 r = d - n * (2 * Vector3.Dot(d, n));
-                // The cube map holds what the ball's centre sees: the ray starts there. Only hits well inside a cube count.
-                int hit = -1;
-                float nearest = float.MaxValue;
-                for (int c = 0; c < cubes.Length; c++)
-                {
-                    var half = new Vector3(1, 1, 1) * (CubeMapReflections.CubeHalfSize * 0.6f);
-                    if (ShadowsGeometry.RayBox(Vector3.Zero, r * 100, cubes[c].Centre - half, cubes[c].Centre + half) is float t && t < nearest)
-                    { nearest = t; hit = c; }
-                }
-                if (hit < 0) continue;
-                // Nothing of the real scene in front of that ball point (the ring's front cubes).
-                Vector3 toEye = CubeMapReflections.Eye - p;
-                if (cubes.Any(c => ShadowsGeometry.RayBox(p, toEye, c.Centre - new Vector3(0.5f, 0.5f, 0.5f), c.Centre + new Vector3(0.5f, 0.5f, 0.5f)) is < 1)) continue;
-                Vector3 ndc = Matrix4.MultiplyPoint(projection * view, p);
-                var (x, y) = TestRender.NdcToPixel(ndc.X, ndc.Y, W, H);
-                var (cr, cg, cb) = cubes[hit].Colour;
-                var (pr, pg, pb, _) = image[x, y];
-                bool right = Math.Abs(pr - cr * 255) < 50 && Math.Abs(pg - cg * 255) < 50 && Math.Abs(pb - cb * 255) < 50;
-                var (seen, ok) = hits.GetValueOrDefault(hit);
-                hits[hit] = (seen + 1, ok + (right ? 1 : 0));
+                var half = new Vector3(1, 1, 1) * (CubeMapReflections.CubeHalfSize * 0.6f);
+                if (ShadowsGeometry.RayBox(Vector3.Zero, r * 100, cubes[c].Centre - half, cubes[c].Centre + half) is float t && t < nearest)
+                { nearest = t; hit = c; }
             }
+            if (hit < 0) continue;
+            // Nothing of the real scene in front of that ball point (the ring's front cubes).
+            Vector3 toEye = CubeMapReflections.Eye - p;
+            if (cubes.Any(c => ShadowsGeometry.RayBox(p, toEye, c.Centre - new Vector3(0.5f, 0.5f, 0.5f), c.Centre + new Vector3(0.5f, 0.5f, 0.5f)) is < 1)) continue;
+            Vector3 ndc = Matrix4.MultiplyPoint(projection * view, p);
+            var (x, y) = TestRender.NdcToPixel(ndc.X, ndc.Y, W, H);
+            var (cr, cg, cb) = cubes[hit].Colour;
+            var (pr, pg, pb, _) = image[x, y];
+            bool right = Math.Abs(pr - cr * 255) < 50 && Math.Abs(pg - cg * 255) < 50 && Math.Abs(pb - cb * 255) < 50;
+            var (seen, ok) = hits.GetValueOrDefault(hit);
+            hits[hit] = (seen + 1, ok + (right ? 1 : 0));
+        }
         var report = string.Join(", ", hits.OrderBy(h => h.Key).Select(h => $"cube {h.Key} {h.Value.Right}/{h.Value.Seen}"));
         Assert.That(hits.Count(h => h.Value.Seen >= 3), Is.GreaterThanOrEqualTo(6), $"cubes on six sides are reflected: {report}");
         Assert.Multiple(() =>
@@ -97,17 +90,11 @@ public sealed class CubeMapReflectionsTests
                 if (shows) plainWrong++;
             }
         }
-        for (int i = 0; i < 400; i++)
-            for (int j = 1; j < 200; j++)
-            {
-                float phi = i * MathF.PI * 2 / 400, theta = j * MathF.PI / 200;
-                var n = new Vector3(MathF.Sin(theta) * MathF.Cos(phi), MathF.Cos(theta), MathF.Sin(theta) * MathF.Sin(phi));
-                Vector3 p = n * CubeMapReflections.BallRadius;
-                Vector3 d = Vector3.Normalize(p - CubeMapReflections.Eye);
-                if (Vector3.Dot(d, n) > -0.3f) continue; // facing the eye, not at the rim
-                Vector3 ndc = Matrix4.MultiplyPoint(projection * view, p);
-                Probe(d - n * (2 * Vector3.Dot(d, n)), TestRender.NdcToPixel(ndc.X, ndc.Y, W, H), "ball");
-            }
+        foreach (var (p, r) in BallPoints(400, -0.3f))
+        {
+            Vector3 ndc = Matrix4.MultiplyPoint(projection * view, p);
+            Probe(r, TestRender.NdcToPixel(ndc.X, ndc.Y, W, H), "ball");
+        }
         var inverse = Matrix4.Inverse(projection * view);
         for (int y = 2; y < H; y += 4)
             for (int x = 2; x < W; x += 4)
@@ -130,6 +117,22 @@ public sealed class CubeMapReflectionsTests
             Assert.That(plain, Is.GreaterThan(1000));
             Assert.That(plainWrong, Is.LessThan(plain / 100), $"{plainWrong} of {plain} pixels away from every letter show the letters' colour");
         });
+    }
+
+    /// <summary>Points of the ball on a grid of <paramref name="around"/> × <paramref name="around"/>/2 angles that face
+    /// the eye (cos ≤ <paramref name="facing"/>, so not at the rim), each with its reflected view ray r = d − 2(d·n)n.</summary>
+    static IEnumerable<(Vector3 Point, Vector3 Reflected)> BallPoints(int around, float facing)
+    {
+        for (int i = 0; i < around; i++)
+            for (int j = 1; j < around / 2; j++)
+            {
+                float phi = i * MathF.PI * 2 / around, theta = j * MathF.PI / (around / 2);
+                var n = new Vector3(MathF.Sin(theta) * MathF.Cos(phi), MathF.Cos(theta), MathF.Sin(theta) * MathF.Sin(phi));
+                Vector3 p = n * CubeMapReflections.BallRadius;
+                Vector3 d = Vector3.Normalize(p - CubeMapReflections.Eye);
+                if (Vector3.Dot(d, n) > facing) continue;
+                yield return (p, d - n * (2 * Vector3.Dot(d, n)));
+            }
     }
 
     static bool IsLetter((byte R, byte G, byte B, byte A) c)

@@ -27,7 +27,7 @@ public sealed class NormalMappingTests
             for (int x = (int)left + 2; x < left + size - 2; x += 3)
             {
                 float s = (x + 0.5f - left) / size, t = (y + 0.5f - top) / size;
-                var n = new Vector3(Bilinear(normals, s, t, 0) * 2 - 1, Bilinear(normals, s, t, 1) * 2 - 1, Bilinear(normals, s, t, 2) * 2 - 1);
+                var n = NormalAt(normals, s, t);
                 float diffuse = Math.Clamp(Vector3.Dot(n, light), 0f, 1f);
                 float expected = MathF.Min(diffuse + NormalMapping.Ambient, 1f) * Bilinear(bricks, s, t, 0) * 255f;
                 int actual = image[x, y].R;
@@ -62,7 +62,7 @@ public sealed class NormalMappingTests
             for (int x = (int)left + 2; x < left + size - 2; x++)
             {
                 float s = (x + 0.5f - left) / size, t = (y + 0.5f - top) / size;
-                var n = new Vector3(Bilinear(normals, s, t, 0) * 2 - 1, Bilinear(normals, s, t, 1) * 2 - 1, Bilinear(normals, s, t, 2) * 2 - 1);
+                var n = NormalAt(normals, s, t);
                 float brick = Bilinear(bricks, s, t, 0);
                 if (brick < 0.55f || brick > 0.8f) continue; // mortar is grey-white, bricks red-brown
                 if (Vector3.Dot(n, light) <= 0f) away.Add((image[x, y].R, NormalMapping.Ambient * brick * 255f));
@@ -90,4 +90,8 @@ public sealed class NormalMappingTests
                 Assert.That(image[x, y].R, Is.EqualTo(expected).Within(10), $"({x},{y})");
             }
     }
+
+    /// <summary>The normal map's normal at (s, t), filtered as GL does, from 0..1 back to −1..1.</summary>
+    static Vector3 NormalAt(GameFramework.Imaging.RgbaImage normals, float s, float t) =>
+        new(Bilinear(normals, s, t, 0) * 2 - 1, Bilinear(normals, s, t, 1) * 2 - 1, Bilinear(normals, s, t, 2) * 2 - 1);
 }

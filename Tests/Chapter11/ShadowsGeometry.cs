@@ -79,7 +79,7 @@ static class ShadowsGeometry
 
     /// <summary>
     /// The cue "the shadow falls away from the light": floor points beyond the head on the far side from the light
-    /// (around where the shadow matrix puts the head's centre) that our ray casts find in shadow are darker in the
+    /// (around where the shadow matrix puts the head's centre) that our ray casts find in shadow are darker (all below 0.6×) in the
     /// picture than the floor points mirrored through the head's foot, on the light's side, that the light reaches.
     /// </summary>
     public static void AssertShadowFallsAwayFromTheLight(RgbaImage image, Vector3 light, Vector3 eye, Vector3 target, string what)
@@ -104,7 +104,7 @@ static class ShadowsGeometry
                 }
         Assert.That(far, Has.Count.GreaterThanOrEqualTo(3), $"{what}: floor points in the shadow beyond the head, away from the light {light}");
         Assert.That(near, Has.Count.GreaterThanOrEqualTo(3), $"{what}: lit floor points on the light's side of the head");
-        Assert.That(far.Max(), Is.LessThan(near.Min() * 0.75f),
+        Assert.That(far.Max(), Is.LessThan(near.Min() * 0.6f),
             $"{what}: the floor away from the light (brightest {far.Max()} of {far.Count}) is in shadow, the floor towards it (darkest {near.Min()} of {near.Count}) is lit");
     }
 
