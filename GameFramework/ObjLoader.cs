@@ -8,7 +8,7 @@ namespace GameFramework;
 /// does it: OBJ indexes positions, normals and texture coordinates separately, so every triangle
 /// corner is copied out into three sequential arrays that <c>GL.DrawArrays</c> can draw as they are.
 /// </summary>
-public sealed class ObjMesh
+public sealed record ObjMesh
 {
     /// <summary>x, y, z of every triangle corner, three corners per triangle.</summary>
     public required float[] Positions { get; init; }
@@ -27,31 +27,51 @@ public sealed class ObjMesh
     public int TriangleCount => Positions.Length / 9;
     public bool HasNormals => Normals.Length > 0;
     public bool HasTexCoords => TexCoords.Length > 0;
+
+    /// <summary>
+    /// What was read past or made up, one line each, naming the file and the first line concerned: statements this
+    /// reader does not know (skipped), lines, points, curves and surfaces (not drawn), corners a face of mixed forms
+    /// leaves without a normal or texture coordinate (filled in). The loader writes nothing itself; a program shows
+    /// these to its user as it sees fit.
+    /// </summary>
+    public IReadOnlyList<string> Warnings { get; init; } = [];
 }
 
 /// <summary>
-/// Reads OBJ text: <c>v</c>, <c>vt</c>, <c>vn</c> and <c>f</c> (forms <c>v</c>, <c>v/vt</c>,
-/// <c>v/vt/vn</c>, <c>v//vn</c>; 1-based or negative, relative indices; polygons fan-triangulated).
-/// Comments, blank lines, CRLF, a byte-order mark, tabs and leading spaces are fine; <c>o</c>, <c>g</c>,
-/// <c>s</c>, <c>usemtl</c>, <c>mtllib</c> and the other OBJ statements that do not describe polygons are
-/// accepted and ignored. Anything else — a line that is not OBJ, a missing or out-of-range index, a
-/// word where a number belongs — is an <see cref="InvalidDataException"/> naming the file and line.
+/// Reads OBJ text: <c>v</c>, <c>vt</c>, <c>vn</c> and <c>f</c> (corners <c>v</c>, <c>v/vt</c>,
+/// <c>v/vt/vn</c>, <c>v//vn</c>, mixed as other readers take them; 1-based or negative, relative indices;
+/// polygons fan-triangulated). Comments, blank lines, CRLF, a byte-order mark, tabs and leading spaces are fine;
+/// <c>o</c>, <c>g</c>, <c>s</c>, <c>usemtl</c>, <c>mtllib</c> and the other statements about grouping and display
+/// are read past; lines, points, curves and surfaces, and statements this reader does not know, are read past with
+/// a warning in <see cref="ObjMesh.Warnings"/>. A line that is not OBJ text, a missing or out-of-range index, a
+/// word where a number belongs is an <see cref="InvalidDataException"/> naming the file and line.
 /// </summary>
 public static class ObjLoader
 {
-    /// <summary>Statements of the OBJ format that we read past: grouping, materials, free-form geometry.</summary>
+    /// <summary>Statements of the OBJ format about grouping, materials and display, which change nothing we draw: read past.</summary>
     static readonly HashSet<string> Ignored =
     [
-        "o", "g", "s", "usemtl", "mtllib", "l", "p", "vp", "mg", "maplib", "usemap", "lod", "bevel",
-        "c_interp", "d_interp", "shadow_obj", "trace_obj", "ctech", "stech", "cstype", "deg", "bmat",
-        "step", "curv", "curv2", "surf", "parm", "trim", "hole", "scrv", "sp", "end", "con",
+        "o", "g", "s", "usemtl", "mtllib", "mg", "maplib", "usemap", "lod", "bevel",
+        "c_interp", "d_interp", "shadow_obj", "trace_obj", "ctech", "stech",
     ];
 
-    /// <summary>The statements above, looked up by a span of the line without making a string of it.</summary>
-    static readonly HashSet<string>.AlternateLookup<ReadOnlySpan<char>> IgnoredLookup = Ignored.GetAlternateLookup<ReadOnlySpan<char>>();
+    /// <summary>Statements of the OBJ format for geometry other than polygons (lines, points, free-form curves and
+    /// surfaces): read past with a warning, as they are not drawn.</summary>
+    static readonly HashSet<string> NotDrawn =
+    [
+        "l", "p", "vp", "cstype", "deg", "bmat", "step", "curv", "curv2", "surf", "parm", "trim", "hole", "scrv", "sp", "end", "con",
+    ];
+
+    /// <summary>The sets above, looked up by a span of the line without making a string of it.</summary>
+    static readonly HashSet<string>.AlternateLookup<ReadOnlySpan<char>> IgnoredLookup = Ignored.GetAlternateLookup<ReadOnlySpan<char>>(),
+        NotDrawnLookup = NotDrawn.GetAlternateLookup<ReadOnlySpan<char>>();
 
     /// <summary>What separates words: tabs, several spaces and a trailing '\r' of a CRLF file read on its own all count as blanks.</summary>
     static readonly System.Buffers.SearchValues<char> Blanks = System.Buffers.SearchValues.Create(" \t\r\f\v\u00A0\uFEFF");
+
+    /// <summary>What a statement keyword is made of.</summary>
+    static readonly System.Buffers.SearchValues<char> KeywordCharacters =
+        System.Buffers.SearchValues.Create("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_");
 
     /// <exception cref="FileNotFoundException">The file does not exist.</exception>
     /// <exception cref="IOException">The file cannot be opened.</exception>
@@ -178,17 +198,34 @@ public static class ObjLoader
         public int Length(int block) => block < blocks.Count - 1 ? BlockSize : used;
     }
 
+    /// <summary>The first line of a kind of warning and how many lines of that kind there were.</summary>
+    struct Occurrences
+    {
+        public int First, Count;
+        public string? Word;
+
+        public void Add(int line, ReadOnlySpan<char> word)
+        {
+            if (Count++ == 0) { First = line; Word = Shorten(word); }
+        }
+    }
+
+    /// <summary>A word of the file as a message quotes it: printable (a NUL or an escape shows as \xNN) and short.</summary>
+    static string Shorten(ReadOnlySpan<char> word) => MessageText.OneLine(word.ToString(), 40);
+
     sealed class ParseState(string fileName)
     {
         public int LineNumber;
         Growing<float> vertices = new(), normals = new(), texCoords = new();
-        // Three per triangle corner: position, texture coordinate and normal index (-1 where the faces give none).
+        // Three per triangle corner: position, texture coordinate and normal index (-1 where the corner gives none).
         readonly Corners corners = new();
         Growing<(int Start, int Length)> words = new();
         Growing<(int V, int Vt, int Vn)> faceCorners = new();
         int faceCount, triangleCount;
-        bool? facesHaveNormals, facesHaveUvs;
-        int formLine;
+        // The form of the first corner read, and how many corners give a normal or a texture coordinate.
+        (bool Uv, bool Normal)? firstForm;
+        long cornersWithNormal, cornersWithUv;
+        Occurrences unknown, notDrawn, mixed;
 
         InvalidDataException Error(string message) => new($"{fileName}:{LineNumber}: {message}");
 
@@ -217,9 +254,17 @@ public static class ObjLoader
             // A vt may have a third (w) component; the flattened data keeps u and v only.
             else if (first.SequenceEqual("vt")) ReadFloats(line, 1, 3, "vt u [v [w]]", ref texCoords, 2);
             else if (first.SequenceEqual("f")) ReadFace(line);
-            else if (!IgnoredLookup.Contains(first))
-                throw Error($"'{Shorten(first)}' is not an OBJ statement (expected v, vt, vn, f, o, g, s, usemtl, mtllib or a comment)");
+            else if (IgnoredLookup.Contains(first)) { }
+            else if (NotDrawnLookup.Contains(first)) notDrawn.Add(LineNumber, first);
+            // A statement of a later or vendor's OBJ (or a typo) is skipped, as other readers do; a line that does not
+            // start with a keyword at all is not OBJ text (a binary file, a file of numbers).
+            else if (IsKeyword(first)) unknown.Add(LineNumber, first);
+            else throw Error($"'{Shorten(first)}' is not an OBJ statement: a line starts with a keyword (v, vt, vn, f, o, g, ...) or '#' (is this an OBJ text file?)");
         }
+
+        /// <summary>A word as OBJ's statement keywords are: an ASCII letter, then letters, digits or '_'.</summary>
+        static bool IsKeyword(ReadOnlySpan<char> word) =>
+            char.IsAsciiLetter(word[0]) && !word.ContainsAnyExcept(KeywordCharacters);
 
         ReadOnlySpan<char> Word(ReadOnlySpan<char> line, int index)
         {
@@ -250,7 +295,6 @@ public static class ObjLoader
         {
             if (words.Count < 4) throw Error($"a face needs at least 3 vertices, found {words.Count - 1}");
             faceCorners.Clear();
-            bool? hasUv = null, hasNormal = null;
             for (int i = 1; i < words.Count; i++)
             {
                 var word = Word(line, i);
@@ -268,14 +312,12 @@ public static class ObjLoader
                 if (slash2 >= 0 && vnText.Length == 0)
                     throw Error($"'{Shorten(word)}' ends in '/' without a normal index");
                 int vn = slash2 >= 0 ? Resolve(vnText, normals.Count / 3, "normal", "normals") : -1;
-                if ((hasUv ??= vt >= 0) != vt >= 0 || (hasNormal ??= vn >= 0) != vn >= 0)
-                    throw Error("the vertices of one face mix forms (all must be v, v/vt, v/vt/vn or v//vn alike)");
+                // Corners may differ in form (f 1/1/1 2//2 3), within a face and between faces, as other readers allow;
+                // the first corner that differs from the file's first is named in a warning.
+                var form = (vt >= 0, vn >= 0);
+                if ((firstForm ??= form) != form) mixed.Add(LineNumber, word);
                 faceCorners.Add((vi, vt, vn));
             }
-            // Flattened arrays must line up corner for corner, so every face has to give the same attributes.
-            if (facesHaveNormals == null) { facesHaveNormals = hasNormal; facesHaveUvs = hasUv; formLine = LineNumber; }
-            else if (facesHaveNormals != hasNormal || facesHaveUvs != hasUv)
-                throw Error($"this face {Describe(hasUv!.Value, hasNormal!.Value)} but the face on line {formLine} {Describe(facesHaveUvs!.Value, facesHaveNormals.Value)}");
 
             var face = faceCorners.Items;
             if (triangleCount + face.Length - 2 > MaxTriangles)
@@ -297,16 +339,9 @@ public static class ObjLoader
             corners.Add(corner.V);
             corners.Add(corner.Vt);
             corners.Add(corner.Vn);
+            if (corner.Vt >= 0) cornersWithUv++;
+            if (corner.Vn >= 0) cornersWithNormal++;
         }
-
-        static string Describe(bool uv, bool normal) =>
-            (uv, normal) switch
-            {
-                (true, true) => "has texture coordinates and normals",
-                (true, false) => "has texture coordinates and no normals",
-                (false, true) => "has normals and no texture coordinates",
-                _ => "has neither texture coordinates nor normals",
-            };
 
         /// <summary>OBJ indices are 1-based; negative ones count back from the last element read so far.</summary>
         int Resolve(ReadOnlySpan<char> word, int defined, string what, string plural)
@@ -320,28 +355,49 @@ public static class ObjLoader
             return resolved;
         }
 
-        /// <summary>A word of the file as an error quotes it: printable (a NUL or an escape shows as \xNN) and short.</summary>
-        static string Shorten(ReadOnlySpan<char> word) => MessageText.OneLine(word.ToString(), 40);
-
-        /// <summary>Every triangle corner copied out of the indexed arrays into the three sequential ones.</summary>
+        /// <summary>
+        /// Every triangle corner copied out of the indexed arrays into the three sequential ones. When some corners give
+        /// a normal (or texture coordinate) and others do not, the arrays still hold one per corner: a corner without a
+        /// normal takes its triangle's face normal (a zero normal would light it black), one without a texture
+        /// coordinate (0, 0).
+        /// </summary>
         public ObjMesh Finish()
         {
             int cornerCount = triangleCount * 3;
             var positions = new float[cornerCount * 3];
-            var normalData = facesHaveNormals == true ? new float[cornerCount * 3] : [];
-            var uvData = facesHaveUvs == true ? new float[cornerCount * 2] : [];
+            var normalData = cornersWithNormal > 0 ? new float[cornerCount * 3] : [];
+            var uvData = cornersWithUv > 0 ? new float[cornerCount * 2] : [];
             ReadOnlySpan<float> v = vertices.Items, vn = normals.Items, vt = texCoords.Items;
-            int p = 0, n = 0, t = 0, block = 0;
+            int p = 0, block = 0;
             foreach (var indices in corners.Blocks)
             {
                 var span = indices.AsSpan(0, corners.Length(block++));
-                for (int i = 0; i < span.Length; i += 3)
+                for (int i = 0; i < span.Length; i += 3, p++)
                 {
-                    v.Slice(span[i] * 3, 3).CopyTo(positions.AsSpan(p, 3));
-                    p += 3;
-                    if (span[i + 1] >= 0) { vt.Slice(span[i + 1] * 2, 2).CopyTo(uvData.AsSpan(t, 2)); t += 2; }
-                    if (span[i + 2] >= 0) { vn.Slice(span[i + 2] * 3, 3).CopyTo(normalData.AsSpan(n, 3)); n += 3; }
+                    v.Slice(span[i] * 3, 3).CopyTo(positions.AsSpan(p * 3, 3));
+                    if (span[i + 1] >= 0) vt.Slice(span[i + 1] * 2, 2).CopyTo(uvData.AsSpan(p * 2, 2));
+                    if (span[i + 2] >= 0) vn.Slice(span[i + 2] * 3, 3).CopyTo(normalData.AsSpan(p * 3, 3));
+                    else if (normalData.Length > 0) normalData[p * 3] = float.NaN; // filled in below (a file's normals are finite)
                 }
+            }
+            long withoutNormal = normalData.Length > 0 ? cornerCount - cornersWithNormal : 0, withoutUv = uvData.Length > 0 ? cornerCount - cornersWithUv : 0;
+            if (withoutNormal > 0)
+                for (int t = 0; t < triangleCount; t++)
+                    for (int k = t * 3; k < t * 3 + 3; k++)
+                        if (float.IsNaN(normalData[k * 3]))
+                            (normalData[k * 3], normalData[k * 3 + 1], normalData[k * 3 + 2]) = MeshNormals.Face(positions, t);
+
+            var warnings = new List<string>();
+            if (unknown.Count > 0)
+                warnings.Add($"{fileName}:{unknown.First}: '{unknown.Word}' is no statement this reader knows: skipped{More(unknown.Count, "unknown statement")}");
+            if (notDrawn.Count > 0)
+                warnings.Add($"{fileName}:{notDrawn.First}: '{notDrawn.Word}' is not drawn (only faces are){More(notDrawn.Count, "line, point, curve or surface statement")}");
+            if (mixed.Count > 0)
+            {
+                var filled = new List<string>();
+                if (withoutNormal > 0) filled.Add($"{withoutNormal} corner(s) without a normal take their triangle's face normal");
+                if (withoutUv > 0) filled.Add($"{withoutUv} corner(s) without a texture coordinate take (0, 0)");
+                warnings.Add($"{fileName}:{mixed.First}: the face corner '{mixed.Word}' is not of the form of the file's first ({Form(firstForm!.Value)}): {string.Join(", ", filled)}");
             }
             return new()
             {
@@ -352,8 +408,19 @@ public static class ObjLoader
                 NormalCount = normals.Count / 3,
                 TexCoordCount = texCoords.Count / 2,
                 FaceCount = faceCount,
+                Warnings = warnings,
             };
         }
+
+        static string Form((bool Uv, bool Normal) form) => (form.Uv, form.Normal) switch
+        {
+            (true, true) => "v/vt/vn",
+            (true, false) => "v/vt",
+            (false, true) => "v//vn",
+            _ => "v",
+        };
+
+        static string More(int count, string what) => count > 1 ? $", and {count - 1} more {what} line(s) after it" : "";
     }
 
     /// <summary>

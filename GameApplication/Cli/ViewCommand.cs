@@ -20,7 +20,7 @@ public static class ViewCommand
         var frame = OptionValues.Int("--frame", "Frame to render with --out (updates of 1/60 s; the camera orbits at 30°/s)", 0, OptionValues.MaxFrame, 0);
         var size = new Option<string>("--size") { Description = "Image size WxH with --out.", DefaultValueFactory = _ => OptionValues.DefaultSize };
         var command = new Command("view", "Show any OBJ file, lit and framed, orbiting (arrow keys turn and tilt).") { file, output, frame, size };
-        command.SetAction(r => Run(r.GetValue(file)!, r.GetValue(output), r.GetValue(frame), r.GetValue(size)!, r.InvocationConfiguration.Output));
+        command.SetAction(r => Run(r.GetValue(file)!, r.GetValue(output), r.GetValue(frame), r.GetValue(size)!, r.InvocationConfiguration.Output, r.InvocationConfiguration.Error));
         return command;
     }
 
@@ -28,17 +28,21 @@ public static class ViewCommand
     /// <param name="mesh">The file already read, framed (<see cref="Framed"/>); null: the scene reads it.</param>
     public static SceneInfo Scene(string path, ObjMesh? mesh = null) =>
         new("view", "1.10.3", "Loading Meshes", $"OBJ viewer: {Path.GetFileName(path)}", () => new ObjViewer(path, mesh), [0],
-            "Any OBJ file through the MeshManager, framed by its bounding box.", Keys: "Left/Right turn, Up/Down tilt");
+            "Any OBJ file through the MeshManager, framed by its bounding box, from its front (+Z) first; a file without normals is shaded by normals smoothed by angle.", Keys: "Left/Right turn, Up/Down tilt");
 
-    /// <exception cref="UserError">A bad --out or --size.</exception>
+    /// <exception cref="UserError">A bad --out or --size, or a file without faces (there is nothing to show: no window
+    /// opens and no PNG is written, rather than a blank one).</exception>
     /// <exception cref="InvalidDataException">The file is not valid OBJ (file and line named).</exception>
-    static int Run(string path, string? output, int frame, string size, TextWriter stdout)
+    static int Run(string path, string? output, int frame, string size, TextWriter stdout, TextWriter stderr)
     {
         if (output != null) OptionValues.CheckOutput("--out", output, isFolder: false);
         var (width, height) = OptionValues.Size(size);
         string fullPath = Path.GetFullPath(path);
         // Read once, here, so a broken file is reported before any window or context opens; the scene uses this copy.
-        var scene = Scene(fullPath, Framed(ObjLoader.Load(path)));
+        var mesh = ObjInfoCommand.Read(path, stderr);
+        if (mesh.TriangleCount == 0)
+            throw new UserError($"{path}: no faces to show ({mesh.VertexCount} vertices, 0 triangles)");
+        var scene = Scene(fullPath, Framed(mesh));
         if (output == null)
         {
             using var window = MainGameWindow.Open(scene);
@@ -73,10 +77,6 @@ public static class ViewCommand
         double scale = radius > 0 ? 1 / radius : 1;
         var positions = new float[p.Length];
         for (int i = 0; i < p.Length; i++) positions[i] = (float)((p[i] - centre[i % 3]) * scale);
-        return new ObjMesh
-        {
-            Positions = positions, Normals = mesh.Normals, TexCoords = mesh.TexCoords,
-            VertexCount = mesh.VertexCount, NormalCount = mesh.NormalCount, TexCoordCount = mesh.TexCoordCount, FaceCount = mesh.FaceCount,
-        };
+        return mesh with { Positions = positions };
     }
 }

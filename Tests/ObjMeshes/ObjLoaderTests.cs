@@ -78,10 +78,47 @@ public class ObjLoaderTests
     }
 
     [Test]
-    public void Grouping_smoothing_and_material_statements_are_accepted()
+    public void Grouping_smoothing_material_and_display_statements_are_read_past_silently()
     {
-        var mesh = ObjLoader.Parse("mtllib cube.mtl\no Cube\ng side\ns off\ns 1\nusemtl Material_ray.png\n" + Square + "f 1 2 3\nl 1 2\n", "t.obj");
+        var mesh = ObjLoader.Parse("mtllib cube.mtl\no Cube\ng side\ns off\ns 1\nusemtl Material_ray.png\nmg 1 0.5\nlod 50\n" + Square + "f 1 2 3\n", "t.obj");
         Assert.That(mesh.TriangleCount, Is.EqualTo(1));
+        Assert.That(mesh.Warnings, Is.Empty);
+    }
+
+    [Test]
+    public void Unknown_statements_are_skipped_with_one_warning_naming_the_first()
+    {
+        var mesh = ObjLoader.Parse(Square + "vw 0.5 0.5\nf 1 2 3\nfoo_2 bar\nvw 1\nf 1 3 4\n", "t.obj");
+        Assert.That(mesh.TriangleCount, Is.EqualTo(2), "the mesh around them is read whole");
+        Assert.That(mesh.Warnings, Is.EqualTo(new[] { "t.obj:5: 'vw' is no statement this reader knows: skipped, and 2 more unknown statement line(s) after it" }));
+        Assert.That(ObjLoader.Parse(Square + "f 1 2 3\nvw 1\n", "t.obj").Warnings, Is.EqualTo(new[] { "t.obj:6: 'vw' is no statement this reader knows: skipped" }));
+    }
+
+    [Test]
+    public void Lines_points_curves_and_surfaces_are_read_past_with_a_warning_that_they_are_not_drawn()
+    {
+        var mesh = ObjLoader.Parse(Square + "vp 0.5\nf 1 2 3\nl 1 2\np 3\n", "t.obj");
+        Assert.That(mesh.TriangleCount, Is.EqualTo(1));
+        Assert.That(mesh.Warnings, Is.EqualTo(new[] { "t.obj:5: 'vp' is not drawn (only faces are), and 2 more line, point, curve or surface statement line(s) after it" }));
+    }
+
+    [Test]
+    public void Faces_of_mixed_forms_are_read_filling_in_what_a_corner_lacks()
+    {
+        // Corner 1 has uv and normal, corner 2 a normal, corner 3 neither: the face is one triangle in the z = 0 plane,
+        // wound counter-clockwise seen from +z, so its face normal is +z.
+        var mesh = ObjLoader.Parse(Square + "vt 0.25 0.75\nvn 1 0 0\nvn 0 1 0\nf 1/1/1 2//2 3\n", "t.obj");
+        Assert.That(mesh.TriangleCount, Is.EqualTo(1));
+        Assert.That(mesh.Normals, Is.EqualTo(new float[] { 1, 0, 0, 0, 1, 0, 0, 0, 1 }), "given normals kept; the third corner takes the face normal");
+        Assert.That(mesh.TexCoords, Is.EqualTo(new[] { 0.25f, 0.75f, 0, 0, 0, 0 }), "corners without a texture coordinate take (0, 0)");
+        Assert.That(mesh.Warnings, Is.EqualTo(new[] { "t.obj:8: the face corner '2//2' is not of the form of the file's first (v/vt/vn): "
+            + "1 corner(s) without a normal take their triangle's face normal, 2 corner(s) without a texture coordinate take (0, 0)" }));
+
+        // Between faces: the first face gives normals, the second none; its face normal follows its winding (here -z).
+        var faces = ObjLoader.Parse(Square + "vn 0 0 1\nf 1//1 2//1 3//1\nf 1 4 3\n", "t.obj");
+        Assert.That(faces.Normals[9..], Is.EqualTo(new float[] { 0, 0, -1, 0, 0, -1, 0, 0, -1 }));
+        Assert.That(faces.Warnings.Single(), Does.StartWith("t.obj:7: the face corner '1' is not of the form of the file's first (v//vn): 3 corner(s) without a normal"));
+        Assert.That(faces.HasTexCoords, Is.False);
     }
 
     [Test]
@@ -108,9 +145,8 @@ public class ObjLoaderTests
     [TestCase("v 1 0 zero\n", 1, "'zero' is not a number")]
     [TestCase("v 1,5 0 0\n", 1, "'1,5' is not a number")]
     [TestCase("v 1 0 NaN\n", 1, "'NaN' is not a number")]
-    [TestCase("\n# c\nhello world\n", 3, "'hello' is not an OBJ statement")]
-    [TestCase(Square + "vn 0 0 1\nf 1//1 2 3//1\n", 6, "mix forms")]
-    [TestCase(Square + "vn 0 0 1\nf 1//1 2//1 3//1\nf 1 3 4\n", 7, "the face on line 6 has normals")]
+    [TestCase("\n# c\n1.5 2 3\n", 3, "'1.5' is not an OBJ statement: a line starts with a keyword (v, vt, vn, f, o, g, ...) or '#'")]
+    [TestCase("v 0 0 0\n\u00e9t\u00e9 1\n", 2, "is not an OBJ statement")]
     public void A_broken_line_is_one_error_with_file_and_line(string text, int line, string message)
     {
         string error = ErrorOf(text);

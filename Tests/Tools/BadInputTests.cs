@@ -128,7 +128,8 @@ public class BadInputTests
         var mesh = ObjLoader.Parse("v -1 -1 0\nv 1 -1 0\nv 0 1 0\nf 1 2 3\n", "t.obj");
         var scene = ViewCommand.Scene(Work("never-written.obj"), ViewCommand.Framed(mesh));
         var image = GameHosting.OffscreenHost.RenderFrame(scene.Create, 0, 40, 30);
-        Assert.That(image[20, 15].G, Is.GreaterThan(150), "the triangle, from the mesh read before");
+        var (r, g, _, _) = image[20, 15];
+        Assert.That(r < 40 && g > 100, Is.True, $"the triangle lit green (not the background), from the mesh read before: {image[20, 15]}");
     }
 
     [Test]
@@ -145,8 +146,9 @@ public class BadInputTests
     [Test]
     public void LineEndingsOfEveryKindCountLines()
     {
-        var e = Assert.Throws<InvalidDataException>(() => ObjLoader.Parse("v 0 0 0\r\nv 1 0 0\rv 0 1 0\n\nbad\n", "endings.obj"))!;
-        Assert.That(e.Message, Does.StartWith("endings.obj:5: 'bad'"));
+        var e = Assert.Throws<InvalidDataException>(() => ObjLoader.Parse("v 0 0 0\r\nv 1 0 0\rv 0 1 0\n\n-bad\n", "endings.obj"))!;
+        Assert.That(e.Message, Does.StartWith("endings.obj:5: '-bad'"));
+        Assert.That(ObjLoader.Parse("v 0 0 0\r\nv 1 0 0\rv 0 1 0\n\nbad\n", "endings.obj").Warnings.Single(), Does.StartWith("endings.obj:5: 'bad'"));
         Assert.That(ObjLoader.Parse("v 0 0 0\rv 1 0 0\rv 0 1 0\rf 1 2 3", "cr.obj").TriangleCount, Is.EqualTo(1));
     }
 

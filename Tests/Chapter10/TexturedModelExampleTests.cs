@@ -6,7 +6,8 @@ using Tests.Support;
 namespace Tests.Chapter10;
 
 /// <summary>1.10.4.4: TexturedModel through both managers, and an OBJ's texture coordinates the right way up.</summary>
-public class TexturedModelTests
+[TestOf(typeof(TexturedModelExample))]
+public class TexturedModelExampleTests
 {
     [Test]
     public void The_cube_asset_is_six_quads_in_v_vt_vn_form()
