@@ -104,6 +104,9 @@ public class FuzzTests
         if (mesh.Positions.Length % 9 != 0 || (mesh.HasNormals && mesh.Normals.Length != corners * 3) || (mesh.HasTexCoords && mesh.TexCoords.Length != corners * 2)
             || !mesh.Positions.All(float.IsFinite) || !mesh.Normals.All(float.IsFinite) || !mesh.TexCoords.All(float.IsFinite))
             throw new InvalidOperationException($"an inconsistent mesh: {mesh.Positions.Length} position, {mesh.Normals.Length} normal, {mesh.TexCoords.Length} texture floats");
+        // Warnings reach the user's terminal as they are: each one printable line naming the file, at most one of each kind.
+        if (mesh.Warnings.Count > 3 || mesh.Warnings.Any(w => !w.StartsWith("fuzz.obj:", StringComparison.Ordinal) || w.Any(char.IsControl)))
+            throw new InvalidOperationException($"a warning that is not one clean line naming the file: {string.Join(" | ", mesh.Warnings.Select(w => Convert.ToBase64String(Encoding.UTF8.GetBytes(w))))}");
     });
 
     [Test]
