@@ -47,8 +47,6 @@ public class SceneFixtureTests
         ["MrRobotoOrtho"] = "not split yet: checked in Chapter05/ProbeTests, Chapter05/SpecNumberTests, Chapter05/TwinTests",
         ["MrRobotoOrthoCustom"] = "not split yet: checked in Chapter05/ProbeTests, Chapter05/TwinTests",
         ["NormalsDemo"] = "not split yet: checked in Chapter06/SceneChecks",
-        ["OBJLoadingExample"] = "not split yet: checked in Chapter10/ObjModelTests",
-        ["ObjViewer"] = "not split yet: checked in Chapter10/ViewCliTests",
         ["OrthoAspect"] = "not split yet: checked in Chapter05/AxesTests, Chapter05/ProbeTests, Chapter05/TransformationTests",
         ["OrthoSample"] = "not split yet: checked in Chapter05/AxesTests, Chapter05/ProbeTests",
         ["OwnStack"] = "not split yet: checked in Chapter05/AxesTests, Chapter05/ProbeTests, Chapter05/TwinTests",
@@ -66,7 +64,6 @@ public class SceneFixtureTests
         ["SplitScreen"] = "not split yet: checked in Chapter05/ProbeTests",
         ["SpotLightScene"] = "not split yet: checked in Chapter06/LightingModelTests, Chapter06/SceneChecks",
         ["StaticLightingScene"] = "not split yet: checked in Chapter06/SceneChecks",
-        ["TexturedModelExample"] = "not split yet: checked in Chapter10/TexturedModelTests",
         ["TranslateSample"] = "not split yet: checked in Chapter05/AxesTests, Chapter05/ProbeTests, Chapter06/LightingOracle",
         ["UsingColors"] = "not split yet: checked in Chapter06/SceneChecks",
     };
