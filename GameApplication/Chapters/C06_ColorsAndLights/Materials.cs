@@ -99,6 +99,9 @@ public enum ColorTrackingExample
     AmbientAndDiffuse,
     /// <summary>Ambient fixed at 0.2, ColorMaterial(Diffuse): GL.Color sets the diffuse only.</summary>
     DiffuseOnly,
+    /// <summary>Example 2 in the book's order: ColorMaterial enabled while its mode is still AmbientAndDiffuse, so the
+    /// current colour (white) replaces the 0.2 ambient before the mode changes to Diffuse.</summary>
+    DiffuseEnabledFirst,
     /// <summary>A white light (0.2 ambient, 0.8 diffuse) and the colour in the material: "always have a white light".</summary>
     WhiteLight,
 }
@@ -124,10 +127,23 @@ public sealed class ColorTrackingDemo(ColorTrackingExample example) : MaterialTe
         {
             case ColorTrackingExample.DiffuseOnly:
                 Material(MaterialParameter.Ambient, [.2f, .2f, .2f, 1f]);
-                // Choose the tracked term before enabling: some drivers copy the current colour into the tracked
-                // terms the moment ColorMaterial is enabled (the book's screenshot shows its ambient turned white).
+                // Choose the tracked term before enabling: enabling copies the current colour into the tracked terms
+                // at once, so the book's order turns this ambient white (color-tracking-diffuse-enabled-first).
                 GL.ColorMaterial(MaterialFace.FrontAndBack, ColorMaterialParameter.Diffuse);
                 GL.Enable(EnableCap.ColorMaterial);
+                break;
+            case ColorTrackingExample.DiffuseEnabledFirst:
+                Material(MaterialParameter.Ambient, [.2f, .2f, .2f, 1f]);
+                // The colour the Enable below copies: the current colour, still the initial white. (Asking for it
+                // also makes Mesa apply the glMaterial call above now; Mesa defers a glMaterial made outside
+                // Begin/End to its next flush and would otherwise apply the 0.2 after the Enable's copy.)
+                float[] current = new float[4];
+                GL.GetFloat(GetPName.CurrentColor, current);
+                // The book's order. Enabling copies the current colour into the terms the mode still names (the
+                // default AmbientAndDiffuse): the ambient set above is now white, and stays white once the mode
+                // moves to Diffuse. Under the light's red ambient every sphere turns salmon (the book's screenshot).
+                GL.Enable(EnableCap.ColorMaterial);
+                GL.ColorMaterial(MaterialFace.FrontAndBack, ColorMaterialParameter.Diffuse);
                 break;
             default:
                 GL.Enable(EnableCap.ColorMaterial);
