@@ -67,4 +67,60 @@ public sealed class LightingModelDemoTests
             Assert.That(p.B, Is.LessThan(60), "two-sided: orange back material");
         }
     }
+
+    /// <summary>
+    /// Where each sphere's highlight is, from our maths: the point whose normal is H, the half-way vector between the
+    /// light (0, 1, 1) and the eye. The infinite viewer takes the eye straight along +Z in eye space, so H is one vector
+    /// for every sphere; the local viewer takes the direction to the real eye from the point itself (solved by
+    /// iteration, as the point depends on its normal).
+    /// </summary>
+    static (double X, double Y) HighlightPixel(OracleCamera camera, V3 centre, bool localViewer)
+    {
+        V3 toLight = new V3(0, 1, 1).Normalized, normal = (toLight + new V3(0, 0, 1)).Normalized;
+        V3 centreEye = camera.ToEye(centre);
+        for (int i = 0; localViewer && i < 50; ++i)
+            normal = (toLight + (-(centreEye + normal)).Normalized).Normalized;
+        return camera.ToPixel(centre + WorldDirection(camera, normal));
+    }
+
+    /// <summary>The middle of a sphere's highlight as rendered: the centroid of the pixels near its centre whose red
+    /// channel, which the blue material's diffuse keeps low, is lifted to 240 or more by the white specular.</summary>
+    static (double X, double Y) RenderedHighlight(GameFramework.Imaging.RgbaImage image, OracleCamera camera, V3 centre)
+    {
+        var (cx, cy) = camera.ToPixel(centre);
+        double sx = 0, sy = 0;
+        int n = 0;
+        for (int y = (int)cy - 55; y <= cy + 55; ++y)
+            for (int x = (int)cx - 55; x <= cx + 55; ++x)
+                if ((x - cx) * (x - cx) + (y - cy) * (y - cy) <= 55 * 55 && image[x, y].R >= 240) { sx += x + 0.5; sy += y + 0.5; ++n; }
+        Assert.That(n, Is.GreaterThan(20), $"a highlight on the sphere at {centre}");
+        return (sx / n, sy / n);
+    }
+
+    /// <summary>
+    /// The local viewer and its twin: in the twin every highlight is where the infinite viewer puts it; with the local
+    /// viewer the centre and left spheres' highlights move to where the real eye puts them (about 12 px at 800×600),
+    /// the right sphere's stays. Each rendered highlight is within 3 px of its own prediction and nearer it than the
+    /// other model's.
+    /// </summary>
+    [TestCase("lighting-model-infinite-viewer", false, false, false)]
+    [TestCase("lighting-model-local-viewer", false, true, true)]
+    public void HighlightsSitWhereTheViewerModelPutsThem(string id, bool sphere1Local, bool sphere2Local, bool sphere3Local)
+    {
+        var camera = new OracleCamera(new V3(0, 5, -7), new V3(0, 0, 0), new V3(0, 1, 0), 60, TestRender.GoldenWidth, TestRender.GoldenHeight);
+        var image = TestRender.Frame(id, 0, TestRender.GoldenWidth, TestRender.GoldenHeight);
+        bool[] local = [sphere1Local, sphere2Local, sphere3Local];
+        for (int i = 0; i < 3; ++i)
+        {
+            var centre = new V3(-3 + 3 * i, 1, 0);
+            var own = HighlightPixel(camera, centre, local[i]);
+            var other = HighlightPixel(camera, centre, !local[i]);
+            var (x, y) = RenderedHighlight(image, camera, centre);
+            double toOwn = Math.Sqrt((x - own.X) * (x - own.X) + (y - own.Y) * (y - own.Y));
+            double toOther = Math.Sqrt((x - other.X) * (x - other.X) + (y - other.Y) * (y - other.Y));
+            TestContext.Out.WriteLine($"{id} sphere {i + 1}: rendered ({x:0.0},{y:0.0}), {(local[i] ? "local" : "infinite")} viewer predicts ({own.X:0.0},{own.Y:0.0}) [{toOwn:0.0} px], the other ({other.X:0.0},{other.Y:0.0}) [{toOther:0.0} px]");
+            Assert.That(toOwn, Is.LessThan(3), $"sphere {i + 1}: the highlight where its viewer model puts it");
+            Assert.That(toOwn, Is.LessThan(toOther), $"sphere {i + 1}: nearer its own model's highlight than the other's");
+        }
+    }
 }

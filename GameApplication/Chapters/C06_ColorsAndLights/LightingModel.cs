@@ -10,6 +10,9 @@ public enum LightModelOption
     UnderWaterAmbient,
     /// <summary>Local viewer: highlights computed from the real eye position, not from straight ahead.</summary>
     LocalViewer,
+    /// <summary>The local viewer's twin: the same spheres with the default infinite viewer on all three, so the
+    /// highlights it moves can be compared with where they were.</summary>
+    InfiniteViewer,
     /// <summary>Two-sided lighting: the inside of a cut-open sphere is lit with the back material.</summary>
     TwoSide,
     /// <summary>Separate specular colour: the highlight is added after texturing, not modulated by it.</summary>
@@ -78,6 +81,10 @@ public sealed class LightingModelDemo(LightModelOption option) : MaterialTestSce
                 break;
             case LightModelOption.LocalViewer:
                 GL.LightModel(LightModelParameter.LightModelLocalViewer, use ? 1 : 0);
+                break;
+            case LightModelOption.InfiniteViewer:
+                // The default, written out: the eye taken as infinitely far along +Z, the same on every sphere.
+                GL.LightModel(LightModelParameter.LightModelLocalViewer, 0);
                 break;
             case LightModelOption.TwoSide:
                 GL.LightModel(LightModelParameter.LightModelTwoSide, use ? 1 : 0);

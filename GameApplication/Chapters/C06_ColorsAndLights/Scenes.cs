@@ -152,8 +152,11 @@ public static class Scenes
 
         new("lighting-model-ambient", "1.6.9", Model, "Global ambient under water", () => new LightingModelDemo(LightModelOption.UnderWaterAmbient), [0],
             "LightModelAmbient on spheres with a white material ambient, lit from the screen's right: the right sphere's shadowed side keeps the default 0.2 grey, the centre one's turns sea-blue (0,0.2,0.3) \"under water\", the left one's black (0,0,0), the author's usual setting."),
+        new("lighting-model-infinite-viewer", "1.6.9", Model, "Infinite viewer (the local viewer's twin)", () => new LightingModelDemo(LightModelOption.InfiniteViewer), [0],
+            "The default infinite viewer on all three spheres: each highlight sits at the same place on its sphere, where the normal halves the light direction and +Z, wherever the sphere is on screen. Compare lighting-model-local-viewer."),
         new("lighting-model-local-viewer", "1.6.9", Model, "Local viewer", () => new LightingModelDemo(LightModelOption.LocalViewer), [0],
-            "LightModelLocalViewer on the centre and left spheres: highlights computed toward the real eye, so they shift toward the camera."),
+            "LightModelLocalViewer on the centre and left spheres: highlights computed toward the real eye, so they move toward the camera (at 800×600 the centre sphere's 5 px down, the left one's 15 px toward the middle); the right sphere keeps the infinite viewer, as in the twin lighting-model-infinite-viewer.",
+            MustDiffer: [new(0, "lighting-model-infinite-viewer", 0, "the local viewer moves the centre and left spheres' highlights toward the eye", MinFraction: 0.008)]),
         new("lighting-model-two-side", "1.6.9", Model, "Two-sided lighting", () => new LightingModelDemo(LightModelOption.TwoSide), [0],
             "Spheres cut open at y=1.3: one-sided lighting lights the inside with the outside's normals; two-sided lights it with the back material (orange) and flipped normals."),
         new("lighting-model-separate-specular", "1.6.9", Model, "Separate specular colour", () => new LightingModelDemo(LightModelOption.SeparateSpecular), [0],
