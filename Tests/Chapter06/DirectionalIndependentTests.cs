@@ -16,7 +16,8 @@ public sealed class DirectionalIndependentTests
         var camera = OracleCamera.Orbit(0);
         var (fx, fy) = Pixel(camera, new V3(-4.25, -0.01, -3.25));
         Pixels.AssertColor(image, fx, fy, (61, 10, 255), 2, "floor: blue and purple");
-        var (sx, sy) = Pixel(camera, new V3(2.5, 1.3, -1.4));
+        // The green light comes from world -X (a quarter round its circle): the sphere's side toward the screen's right.
+        var (sx, sy) = Pixel(camera, new V3(1.6, 1.2, -0.8));
         var sphere = image[sx, sy];
         Assert.That((sphere.R, sphere.B), Is.EqualTo((10, 10)), "the sphere is lit by the green light only (plus the 0.04 global ambient)");
         Assert.That(sphere.G, Is.GreaterThan(100));
@@ -28,4 +29,12 @@ public sealed class DirectionalIndependentTests
         var broken = TestRender.Frame("directional-independent-broken", 0)[tx, ty];
         Assert.That(broken.B, Is.GreaterThan(100), "without the reset the torus gets Light1's purple");
     }
+
+    /// <summary>The lights start where the book's screenshot shows them (red 45° up, green a quarter round: 15°/s and
+    /// 30°/s), so the first frame's debug lines are readable, and six seconds on they have moved on.</summary>
+    [TestCase("directional-independent", 0, 45, 90)]
+    [TestCase("directional-independent-broken", 0, 45, 90)]
+    [TestCase("directional-independent", 360, 135, 270)]
+    public void DebugLinesShowBothLightDirections(string id, int frame, double redAngleY, double greenAngleX) =>
+        DebugLines.AssertReadable(TestRender.Frame(id, frame), redAngleY, greenAngleX);
 }

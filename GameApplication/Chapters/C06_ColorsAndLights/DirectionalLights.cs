@@ -211,7 +211,11 @@ public sealed class DirectionalDynamic : LightingScene
 /// </summary>
 public sealed class DirectionalIndependent(bool fixRed = true) : LightingScene
 {
-    float redAngleX = 0.0f, redAngleY = 0.0f, greenAngleX = 0.0f, greenAngleY = 0.0f;
+    // The book starts at the dynamic scene's 0s, where both lights shine along +Z, straight away from the still
+    // camera: the two debug lines fall on one another end-on, a red dot. These start where the book's screenshot
+    // shows them, 3 s into Dynamic Lights (red 45° up its circle, green a quarter round), so the first frame shows
+    // both directions.
+    float redAngleX = 0.0f, redAngleY = 45.0f, greenAngleX = 90.0f, greenAngleY = 0.0f;
 
     public override void Initialize()
     {

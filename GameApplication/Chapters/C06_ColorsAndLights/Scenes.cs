@@ -76,7 +76,7 @@ public static class Scenes
         new("point-light", "1.6.5.2", Point, "The point light", () => new PointLightScene(PointLightStep.CubeLit), [0, 180, 540],
             "Exercise: one yellow point light at (0.5,1,0.5) set after the view, black ambient, a floor subdivided 4 times: a yellow pool, the cube's +X face dim yellow.",
             IsExercise: true,
-            MustDiffer: [new(0, "point-light-subdivided", 0, "the light moved to (0.5,1,0.5): the pool shifts toward the cube and lights the sphere's right side (the lit +X face, edge-on at frame 0, shows at frames 180 and 540)")]),
+            MustDiffer: [new(0, "point-light-subdivided", 0, "the light moved half a unit toward +X and +Z, to (0.5,1,0.5): the pool spreads to the left of the cube (+X is the screen's left at frame 0) and the sphere's side toward it brightens")]),
         new("point-attenuation-neutral", "1.6.5.2", Point, "Attenuation (0.25, 0.25, 0)", () => new PointLightScene(PointLightStep.CubeLit, [0.25f, 0.25f, 0.0f]), [0],
             "Attenuation 1/(0.25+0.25d): twice as bright at d=1, the same at d=3: the pool barely changes, its centre a bit brighter.",
             MustDiffer: [new(0, "point-light", 0, "attenuation changes the pool")]),
