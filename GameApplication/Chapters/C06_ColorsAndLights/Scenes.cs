@@ -62,6 +62,9 @@ public static class Scenes
         new("directional-independent", "1.6.5.1", Directional, "Independently lit objects", () => new DirectionalIndependent(), [0, 360],
             "Torus lit only by red, sphere only by green, cube by blue and a static purple, the floor by blue and purple (61,10,255)."),
 
+        new("torus-normals", "1.6.5.1", Directional, "The torus's normals (an aside on the book's screenshots)", () => new TorusNormals(), [0],
+            "The test scene's torus under the red light from below and in front: left, Primitives.Torus with the true tube normals, the underside of the tube lit all round the ring; right, the same triangles with normals pointing away from the torus's centre, dark along the top and bright along the bottom, the way the torus looks in every multi-light screenshot of the book."),
+
         new("point-light-initialize", "1.6.5.2", Point, "Position set in Initialize", () => new PointLightScene(PointLightStep.PositionInInitialize), [0],
             "A yellow point light set in Initialize sits one unit above the camera (eye space): the whole scene is lit."),
         new("point-light-render", "1.6.5.2", Point, "Position set in Render", () => new PointLightScene(PointLightStep.PositionInRender), [0],
