@@ -9,18 +9,6 @@ namespace Tests.Chapter06;
 [TestOf(typeof(FlashlightScene))]
 public sealed class FlashlightSceneTests
 {
-    static V3 RotateX(V3 v, double degrees)
-    {
-        double a = degrees * Math.PI / 180, c = Math.Cos(a), s = Math.Sin(a);
-        return new V3(v.X, c * v.Y - s * v.Z, s * v.Y + c * v.Z);
-    }
-
-    static V3 RotateY(V3 v, double degrees)
-    {
-        double a = degrees * Math.PI / 180, c = Math.Cos(a), s = Math.Sin(a);
-        return new V3(c * v.X + s * v.Z, v.Y, -s * v.X + c * v.Z);
-    }
-
     /// <summary>
     /// Frame 0 of the flashlight (body angle 0, arm raised 35°, camera 70° round the orbit): the arm is a cube
     /// scaled (0.15, 0.15, 0.6), and with Normalize its top face takes the fill light (0.35 white from

@@ -134,6 +134,20 @@ public static class LightingProbes
         return ((int)Math.Floor(x), (int)Math.Floor(y));
     }
 
+    /// <summary>A rotation about the axis by degrees, counter-clockwise looking down it (GL.Rotate's sense).</summary>
+    public static V3 RotateX(V3 v, double degrees)
+    {
+        double a = degrees * Math.PI / 180, c = Math.Cos(a), s = Math.Sin(a);
+        return new V3(v.X, c * v.Y - s * v.Z, s * v.Y + c * v.Z);
+    }
+
+    /// <summary>A rotation about the axis by degrees, counter-clockwise looking down it (GL.Rotate's sense).</summary>
+    public static V3 RotateY(V3 v, double degrees)
+    {
+        double a = degrees * Math.PI / 180, c = Math.Cos(a), s = Math.Sin(a);
+        return new V3(c * v.X + s * v.Z, v.Y, -s * v.X + c * v.Z);
+    }
+
     /// <summary>A catalogue scene's frame at the probes' size (rendered once per run).</summary>
     public static RgbaImage Render(string id, int frame) => TestRender.Frame(id, frame, W, H);
 }
