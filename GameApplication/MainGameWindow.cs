@@ -38,7 +38,9 @@ public sealed class MainGameWindow : GameWindow
     internal WindowInput Input { get; } = new();
     internal WindowOverlay Overlay { get; } = new();
     internal Comparison? Comparison { get; private init; }
-    internal Screenshot Screenshot { get; } = new();
+    internal OnScreenNotice Notice { get; } = new(); // F12's and F10's line at the bottom
+    internal Screenshot Screenshot { get; }
+    internal SourceEditor Editor { get; set; } = new();
     internal Timeline Timeline { get; }
     internal InputScript? Script { get; set; } // scripted input instead of the keyboard (ScriptedFrames)
     internal bool ThrowGLErrors { get; set; }
@@ -51,6 +53,7 @@ public sealed class MainGameWindow : GameWindow
     {
         Navigator = new SceneNavigator(scene);
         Comparison = comparison;
+        Screenshot = new Screenshot(Notice);
         controls = new HostControls(this);
         Timeline = new Timeline(this);
         VSync = VSyncMode.On; // on by default, but take no chances
@@ -122,7 +125,7 @@ public sealed class MainGameWindow : GameWindow
     void Render(object? sender, FrameEventArgs e)
     {
         Overlay.CountFrame(e.Time);
-        Screenshot.CountFrame();
+        Notice.CountFrame();
         if (Loop != null)
         {
             RenderGame();
@@ -182,7 +185,7 @@ public sealed class MainGameWindow : GameWindow
     }
 
     internal void DrawOverlay() => Overlay.Draw(Navigator, new HostStatus(Loop?.Frame ?? 0, Overlay.Fps, Loop?.Paused ?? false,
-        Loop?.SlowMotion ?? false, Comparison?.Describe(), Timeline.Typed), Screenshot.Notice, ClientSize.Width, ClientSize.Height);
+        Loop?.SlowMotion ?? false, Comparison?.Describe(), Timeline.Typed, Comparison?.Verdict), Notice.Text, ClientSize.Width, ClientSize.Height);
 
     /// <summary>Renders, then reports a GL error once on the console (or throws it, under <see cref="ThrowGLErrors"/>).</summary>
     void RenderChecked(SceneDriver driver, string what)

@@ -121,7 +121,7 @@ public static class BenchChart
         foreach (char c in text)
         {
             var rows = Font.Glyph(c);
-            for (int r = 0; r < 7; r++)
+            for (int r = 0; r < rows.Length; r++)
                 for (int k = 0; k < 5; k++)
                     if (rows[r][k] == '#')
                     {
@@ -134,22 +134,20 @@ public static class BenchChart
     }
 
     /// <summary>
-    /// The overlay's 5×7 font, read from its texture (<c>Assets/font.png</c>, which <c>Tools/AssetGen</c> draws from its
+    /// The overlay's 5×7 font with its descenders, read from its texture (<c>Assets/font.png</c>, which <c>Tools/AssetGen</c> draws from its
     /// one glyph table): the chart and the window write with the same pixels.
     /// </summary>
     static class Font
     {
         static readonly Lazy<RgbaImage> Sheet = new(() => Png.Read(GameFramework.TextureManager.ResolvePath("Assets/font.png")));
-        const int SheetColumns = 16, Cell = 8;
 
-        /// <summary>The 7 rows of <paramref name="c"/>, '#' where the font has a texel; '?' for a character it lacks.</summary>
+        /// <summary>The rows of <paramref name="c"/> down to its descender, '#' where the font has a texel; '?' for a character it lacks.</summary>
         public static string[] Glyph(char c)
         {
             var sheet = Sheet.Value;
-            int cell = Overlay.OverlayText.CellOf(c);
-            int x0 = cell % SheetColumns * Cell, y0 = cell / SheetColumns * Cell;
-            var rows = new string[7];
-            for (int r = 0; r < 7; r++)
+            var (x0, y0) = Overlay.OverlayText.CellCorner(Overlay.OverlayText.CellOf(c));
+            var rows = new string[Overlay.OverlayText.CharHeight];
+            for (int r = 0; r < rows.Length; r++)
                 rows[r] = string.Concat(Enumerable.Range(0, 5).Select(k => sheet[x0 + k, y0 + r].A > 127 ? '#' : '.'));
             return rows;
         }

@@ -69,10 +69,12 @@ public static class ExerciseChecker
     public const int Width = 800, Height = 600;
 
     /// <summary>The verdict on a student's frames held against the reference's (both rendered at the exercise's golden frames).</summary>
+    /// <param name="frames">The frames judged: the exercise's golden frames (the default, what <c>check</c> judges); the
+    /// window's live verdict passes the one on screen for an exercise judged exactly (a rubric reads the golden frames).</param>
     public static ExerciseResult Judge(SceneInfo exercise, string studentName, RenderOutcome reference, RenderOutcome student,
-        int channelTolerance = ImageDiff.DefaultChannelTolerance, double maxFraction = ImageDiff.DefaultMaxFraction)
+        int channelTolerance = ImageDiff.DefaultChannelTolerance, double maxFraction = ImageDiff.DefaultMaxFraction, int[]? frames = null)
     {
-        var frames = exercise.GoldenFrames.Distinct().Order().ToArray();
+        frames ??= exercise.GoldenFrames.Distinct().Order().ToArray();
         if (reference.Failure != null)
             return new(exercise, studentName, Outcome.Fail, $"the reference scene itself failed: {reference.Failure}", []);
         if (student.Failure != null || student.Images == null)

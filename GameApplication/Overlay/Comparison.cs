@@ -29,6 +29,12 @@ public sealed class Comparison(SceneInfo exercise, ExerciseImplementation studen
     public MeshManager StudentMeshes { get; } = new();
     public MeshManager ReferenceMeshes { get; } = new();
 
+    /// <summary>The checker's verdict on the frame on screen, judged in the side-by-side and diff views (where both frames are read).</summary>
+    public LiveVerdict Judgement { get; } = new(exercise, student.Name);
+
+    /// <summary>The verdict's lines while both scenes are on screen (side by side, diff); null in a single scene's view.</summary>
+    public IReadOnlyList<VerdictLine>? Verdict => View is CompareView.Side or CompareView.Diff ? Judgement.Lines : null;
+
     /// <summary>The diff view's last result: the fraction of pixels that differ beyond the checker's tolerance.</summary>
     public double? DifferingFraction { get; set; }
 
@@ -46,8 +52,8 @@ public sealed class Comparison(SceneInfo exercise, ExerciseImplementation studen
     /// <summary>For the status line: what is on screen.</summary>
     public string Describe() => View switch
     {
-        CompareView.Student => $"{Exercise.Id}: STUDENT ({Student.Name})  F6 reference, F7 side by side",
-        CompareView.Reference => $"{Exercise.Id}: REFERENCE  F6 student, F7 side by side",
+        CompareView.Student => $"{Exercise.Id}: STUDENT ({Student.Name})  F6 reference, F7 side by side with the verdict",
+        CompareView.Reference => $"{Exercise.Id}: REFERENCE  F6 student, F7 side by side with the verdict",
         CompareView.Side => $"{Exercise.Id}: left STUDENT, right REFERENCE  F7 diff",
         _ => string.Create(System.Globalization.CultureInfo.InvariantCulture,
             $"{Exercise.Id}: DIFF, magenta where they differ ({DifferingFraction * 100 ?? 0:0.###} % of pixels)  F7 single"),
@@ -61,6 +67,7 @@ public sealed class Comparison(SceneInfo exercise, ExerciseImplementation studen
         var reference = new SceneDriver(Exercise.Create());
         reference.Start(window.ClientSize.Width, window.ClientSize.Height);
         Reference = reference;
+        Judgement.Restarted();
         Activate(window, reference: false);
         loop.Stepped += input =>
         {
@@ -107,6 +114,7 @@ public sealed class Comparison(SceneInfo exercise, ExerciseImplementation studen
         render(Reference!, $"{Exercise.Id} (reference)");
         var reference = View == CompareView.Reference ? null : FrameCapture.Read(w, h);
         Activate(window, reference: false);
+        if (student != null && reference != null) Judgement.Judge(window.Loop!.Frame, student, reference);
         if (View == CompareView.Side)
             drawImages([(student!, 0, h / 4, 0.5f), (reference!, w / 2, h / 4, 0.5f)]);
         else if (View == CompareView.Diff)

@@ -2,6 +2,7 @@ using System.Drawing;
 using System.Globalization;
 using GameFramework;
 using GameHosting;
+using GameApplication.WindowExtras;
 
 namespace GameApplication.Overlay;
 
@@ -9,7 +10,9 @@ namespace GameApplication.Overlay;
 /// <param name="Frame">The frame on screen: how many 1/60 s steps the scene has run.</param>
 /// <param name="Fps">Frames per second the window draws (real time).</param>
 /// <param name="Mode">The student-vs-reference view, or null outside an exercise comparison.</param>
-public sealed record HostStatus(int Frame, double Fps, bool Paused, bool SlowMotion, string? Mode = null, string? TypedFrame = null);
+/// <param name="Verdict">The comparison's live verdict on the frame on screen, or null.</param>
+public sealed record HostStatus(int Frame, double Fps, bool Paused, bool SlowMotion, string? Mode = null, string? TypedFrame = null,
+    IReadOnlyList<VerdictLine>? Verdict = null);
 
 /// <summary>The text of the F1 help overlay and the status line; pure, so it is tested without GL.</summary>
 public static class HelpScreen
@@ -30,12 +33,15 @@ public static class HelpScreen
     /// <summary>The full help: section, scene, what it teaches, its keys, the host's keys, the status.</summary>
     /// <param name="position">"22/180" in the catalogue, or null for a scene from outside it.</param>
     /// <param name="columns">Characters per line; longer text is wrapped at spaces.</param>
-    public static IReadOnlyList<OverlayLine> Lines(SceneInfo scene, string? position, HostStatus status, IEnumerable<(string Keys, string Does)> hostKeys, int columns)
+    /// <param name="source">"path:line (its Render)" of the scene's code, or null when not known.</param>
+    public static IReadOnlyList<OverlayLine> Lines(SceneInfo scene, string? position, HostStatus status, IEnumerable<(string Keys, string Does)> hostKeys, int columns,
+        string? source = null)
     {
         var lines = new List<OverlayLine>();
         void Add(string text, Color color) { foreach (var l in Wrap(text, columns)) lines.Add(new(l, color)); }
         Add($"{scene.Section} {scene.SectionTitle}", Heading);
         Add(scene.Title + (scene.IsExercise ? " (exercise)" : "") + $"   [{scene.Id}{(position != null ? $", {position}" : "")}]", Color.White);
+        if (source != null) Add($"Source: {source}  {SourceEditor.Key} opens it", Key);
         lines.Add(OverlayLine.Plain(""));
         Add(scene.Teaches, Color.White);
         lines.Add(OverlayLine.Plain(""));
@@ -73,7 +79,11 @@ public static class HelpScreen
         return (end > 0 ? text[..end] : text[..room]) + "...";
     }
 
-    /// <summary>Splits at spaces so no line is longer than <paramref name="columns"/> (a longer word is cut).</summary>
+    /// <summary>
+    /// Splits at spaces so no line is longer than <paramref name="columns"/>. A word longer than a line is broken
+    /// visibly: after a '/' (a path goes on at its next folder) or another separator (-, _, ., :) where there is
+    /// one, else with a '-' at the end of the piece, so that nothing is lost or cut without a mark.
+    /// </summary>
     public static IEnumerable<string> Wrap(string text, int columns)
     {
         var line = "";
@@ -84,13 +94,29 @@ public static class HelpScreen
             while (w.Length > columns)
             {
                 if (line.Length > 0) { yield return line; line = ""; }
-                yield return w[..columns];
-                w = w[columns..];
+                int piece = BreakLongWord(w, columns);
+                yield return w[..piece] + (piece < columns && !IsBreak(w[piece - 1]) ? "-" : "");
+                w = w[piece..];
             }
             if (line.Length == 0) line = w;
             else if (line.Length + 1 + w.Length <= columns) line += " " + w;
             else { yield return line; line = w; }
         }
         yield return line;
+    }
+
+    static bool IsBreak(char c) => c is '/' or '\\' or '-' or '_' or '.' or ':';
+
+    /// <summary>How many characters of <paramref name="word"/> (longer than <paramref name="columns"/>) go on this line:
+    /// up to and with its last '/' that fits, or its last other separator, in the line's second half; else all but
+    /// one column, left for the hyphen.</summary>
+    static int BreakLongWord(string word, int columns)
+    {
+        if (columns < 2) return 1;
+        int slash = word.LastIndexOfAny(['/', '\\'], columns - 1);
+        if (slash >= columns / 2) return slash + 1;
+        for (int i = columns - 1; i >= columns / 2; i--)
+            if (IsBreak(word[i])) return i + 1;
+        return columns - 1;
     }
 }

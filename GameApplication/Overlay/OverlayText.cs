@@ -8,6 +8,12 @@ namespace GameApplication.Overlay;
 /// <summary>One line of overlay text and its colour.</summary>
 public sealed record OverlayLine(string Text, Color Color)
 {
+    /// <summary>A PNG drawn small over the line's blank columns <see cref="OverlayText.PreviewColumn"/> on (the browser's previews), or null.</summary>
+    public string? Preview { get; init; }
+
+    /// <summary>What a click on the line chooses (the browser: a catalogue index), or null.</summary>
+    public int? Choice { get; init; }
+
     public static OverlayLine Plain(string text) => new(text, Color.White);
 }
 
@@ -24,9 +30,15 @@ public sealed class OverlayText : IDisposable
     public const string Characters =
         " !\"#$%&'()*+,-./0123456789:;<=>?@ABCDEFGHIJKLMNOPQRSTUVWXYZ[\\]^_`abcdefghijklmnopqrstuvwxyz{|}~°±·×é—→⊗";
 
-    /// <summary>Texels per character: the 5x7 glyph and one column and row of spacing.</summary>
-    public const int CharWidth = 6, CharHeight = 8, LineHeight = 9;
-    const int SheetColumns = 16, Cell = 8, SheetWidth = 128, SheetHeight = 64;
+    /// <summary>
+    /// Texels per character: the 5x7 glyph and a column of spacing across; down, the 7 rows to the baseline and 2 of
+    /// descenders (g j p q y), and a line is one row more, so a descender never touches the capitals of the next line.
+    /// </summary>
+    public const int CharWidth = 6, CharHeight = 9, LineHeight = 10;
+    const int SheetColumns = 16, CellWidth = 8, CellHeight = 10, SheetWidth = 128, SheetHeight = 128;
+
+    /// <summary>The top-left texel of cell <paramref name="cell"/> in the font texture.</summary>
+    public static (int X, int Y) CellCorner(int cell) => (cell % SheetColumns * CellWidth, cell / SheetColumns * CellHeight);
 
     /// <summary>Screen pixels per font texel.</summary>
     public int Scale { get; init; } = 2;
@@ -57,10 +69,7 @@ public sealed class OverlayText : IDisposable
     {
         if (lines.Count == 0) return;
         BeginPass(width, height);
-        int columns = lines.Max(l => l.Text.Length);
-        int panelWidth = columns * CharWidth * Scale + 2 * Margin;
-        int panelHeight = lines.Count * LineHeight * Scale + 2 * Margin - Scale;
-        int left = Margin, top = atBottom ? height - Margin - panelHeight : Margin;
+        var (left, top, panelWidth, panelHeight) = Panel(lines, height, atBottom);
 
         // The panel: black at 70 % so the scene stays visible behind the text.
         GL.Enable(EnableCap.Blend);
@@ -90,8 +99,8 @@ public sealed class OverlayText : IDisposable
             {
                 char c = lines[row].Text[i];
                 if (c == ' ') continue;
-                int cell = CellOf(c);
-                float u0 = cell % SheetColumns * Cell / (float)SheetWidth, v0 = cell / SheetColumns * Cell / (float)SheetHeight;
+                var (cx, cy) = CellCorner(CellOf(c));
+                float u0 = cx / (float)SheetWidth, v0 = cy / (float)SheetHeight;
                 float u1 = u0 + CharWidth / (float)SheetWidth, v1 = v0 + CharHeight / (float)SheetHeight;
                 int x = left + Margin + i * CharWidth * Scale;
                 // v = 0 is the image's top row (TextureManager uploads top row first).
@@ -102,7 +111,59 @@ public sealed class OverlayText : IDisposable
             }
         }
         GL.End();
+        DrawPreviews(lines, left, top, height);
         EndPass();
+    }
+
+    /// <summary>The panel of <paramref name="lines"/>: its left and top edges, width and height in pixels.</summary>
+    (int Left, int Top, int Width, int Height) Panel(IReadOnlyList<OverlayLine> lines, int height, bool atBottom)
+    {
+        int columns = lines.Max(l => l.Text.Length);
+        int panelWidth = columns * CharWidth * Scale + 2 * Margin;
+        int panelHeight = lines.Count * LineHeight * Scale + 2 * Margin - Scale;
+        return (Margin, atBottom ? height - Margin - panelHeight : Margin, panelWidth, panelHeight);
+    }
+
+    /// <summary>The index of the line of <paramref name="lines"/>, drawn as <see cref="Draw"/> draws them, at pixel (x, y) from the top-left; null outside the panel.</summary>
+    public int? LineAt(IReadOnlyList<OverlayLine> lines, int height, bool atBottom, int x, int y)
+    {
+        if (lines.Count == 0) return null;
+        var (left, top, panelWidth, _) = Panel(lines, height, atBottom);
+        if (x < left || x >= left + panelWidth || y < top + Margin) return null;
+        int row = (y - top - Margin) / (LineHeight * Scale);
+        return row < lines.Count ? row : null;
+    }
+
+    /// <summary>The column a line's preview starts at, and its size in columns: the blank columns of a browser row before the id.</summary>
+    public const int PreviewColumn = 2, PreviewColumns = 2;
+
+    /// <summary>Previews read per frame, at most: the browser's first frame does not wait for every picture at once.</summary>
+    const int PreviewsPerFrame = 4;
+
+    readonly Dictionary<string, RgbaImage?> previews = [];
+
+    /// <summary>Each line's preview picture, a line high and 4:3, over its blank columns (drawn as pixels, untextured).</summary>
+    void DrawPreviews(IReadOnlyList<OverlayLine> lines, int left, int top, int height)
+    {
+        int h = (LineHeight - 1) * Scale, w = h * 4 / 3, read = 0;
+        GL.Disable(EnableCap.Texture2D);
+        GL.Disable(EnableCap.AlphaTest);
+        GL.PixelStore(PixelStoreParameter.UnpackAlignment, 1);
+        GL.PixelStore(PixelStoreParameter.UnpackRowLength, 0);
+        GL.PixelZoom(1, -1);
+        for (int row = 0; row < lines.Count; row++)
+        {
+            if (lines[row].Preview is not { } path) continue;
+            if (!previews.TryGetValue(path, out var image))
+            {
+                if (read++ >= PreviewsPerFrame) continue; // the next frames read the rest
+                previews[path] = image = GoldenPreviews.Thumbnail(path, w, h);
+            }
+            if (image == null) continue;
+            int x = left + Margin + PreviewColumn * CharWidth * Scale, y = top + Margin + row * LineHeight * Scale;
+            GL.WindowPos2(x, height - y); // rows are stored top first: start at the top edge and go down
+            GL.DrawPixels(image.Width, image.Height, PixelFormat.Rgba, PixelType.UnsignedByte, image.Pixels);
+        }
     }
 
     /// <summary>

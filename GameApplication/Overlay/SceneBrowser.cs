@@ -5,11 +5,17 @@ namespace GameApplication.Overlay;
 
 /// <summary>
 /// The scene browser (F2 or Tab): the catalogue by chapter and section, filtered by what is typed (matching
-/// the id, the section number or the title, case-insensitively); Up/Down and PageUp/PageDown move, Enter opens.
-/// Pure state and text, so it is tested without a window.
+/// the id, the section number or the title, case-insensitively); Up/Down, PageUp/PageDown and the mouse wheel move,
+/// Enter or a click opens. Each scene's row carries its preview (its first golden frame, drawn small in the row's
+/// blank columns) and its index for a click. Pure state and text, so it is tested without a window.
 /// </summary>
-public sealed class SceneBrowser(IReadOnlyList<SceneInfo> scenes)
+/// <param name="preview">The picture of a scene's row, or null for none (the default: no previews).</param>
+public sealed class SceneBrowser(IReadOnlyList<SceneInfo> scenes, Func<SceneInfo, string?>? preview = null)
 {
+    /// <summary>The hint under the header: every key the browser takes, and the timeline's keys of the scene it opens.</summary>
+    public const string Hint = "type to filter (id, title, section)  Up/Down PageUp/PageDown or the wheel move  Enter or a click open  " +
+        "F8 open at frame N  F9 open at its next golden frame  (in the scene: , one frame back)  Esc/F2 close";
+
     static readonly Color Chapter = Color.FromArgb(255, 230, 90), Selected = Color.FromArgb(120, 255, 120), Dim = Color.FromArgb(190, 190, 190);
 
     public string Filter { get; private set; } = "";
@@ -69,7 +75,7 @@ public sealed class SceneBrowser(IReadOnlyList<SceneInfo> scenes)
     {
         var header = new List<OverlayLine>();
         foreach (var l in HelpScreen.Wrap($"Scenes {Matches.Count}/{scenes.Count}  filter: {Filter}_", columns)) header.Add(new(l, Color.White));
-        foreach (var l in HelpScreen.Wrap("type to filter (id, title, section)  Up/Down PageUp/PageDown move  Enter open  Esc/F2 close", columns)) header.Add(new(l, Dim));
+        foreach (var l in HelpScreen.Wrap(Hint, columns)) header.Add(new(l, Dim));
         var body = new List<OverlayLine>();
         int highlightedLine = 0;
         string? chapter = null, section = null;
@@ -89,8 +95,9 @@ public sealed class SceneBrowser(IReadOnlyList<SceneInfo> scenes)
             }
             bool isHighlighted = index == Highlighted;
             if (isHighlighted) highlightedLine = body.Count;
+            // Columns 1 to 5 are blank: the preview is drawn over them.
             body.Add(new(Fit($"{(isHighlighted ? ">" : " ")}     {s.Id}  {s.Title}{(s.IsExercise ? " *" : "")}", columns),
-                isHighlighted ? Selected : Color.White));
+                isHighlighted ? Selected : Color.White) { Preview = preview?.Invoke(s), Choice = index });
         }
         if (body.Count == 0) body.Add(new("  no scene matches", Dim));
         int room = Math.Max(1, rows - header.Count);

@@ -5,9 +5,20 @@ using GameFramework;
 
 namespace GameApplication.Overlay;
 
+/// <summary>Where a scene's code is: "GameApplication/Chapters/C04_StatesAndPrimitives/Sample.cs:31", the line of its
+/// <c>Render</c> (<paramref name="What"/> = "Render") or, for a scene that draws with an inherited Render, of its class
+/// declaration ("class").</summary>
+/// <param name="Path">Repository-relative, with '/'.</param>
+/// <param name="FullPath">The file on this machine, for an editor.</param>
+public sealed record SourceLocation(string Path, int Line, string What, string FullPath)
+{
+    /// <summary>"path:line", the form terminals and editors make clickable.</summary>
+    public override string ToString() => $"{Path}:{Line}";
+}
+
 /// <summary>
 /// Where a scene's listing and its docs page are, repository-relative, printed by the window on every scene
-/// switch so a student can open the code beside the running demo. The source file is read from the build's
+/// switch and named in its help overlay (as <c>path:line</c>) so a student can open the code beside the running demo. The source file is read from the build's
 /// own debug information (the portable PDB next to the assembly records the file of every method), so a
 /// chapter file holding several scene classes is found as reliably as one named after its class; a test holds
 /// every catalogue scene to an existing file that declares it.
@@ -48,6 +59,42 @@ public static class SceneSource
         return File.Exists(Path.Combine(root, conventional)) ? conventional : null;
     }
 
+    /// <summary>
+    /// The scene's file and the line of its own <c>Render</c> declaration (the debug information gives the line of the
+    /// method's first sequence point, its opening brace or expression; the declaration is found at or just above it),
+    /// or of its class declaration when it has no Render of its own; null for a class from outside the repository.
+    /// </summary>
+    public static SourceLocation? Locate(Type sceneType)
+    {
+        if (SourceFile(sceneType) is not { } file) return null;
+        string root = Debug[sceneType.Assembly].Value.Root!;
+        string full = System.IO.Path.Combine(root, file);
+        string[] lines;
+        try { lines = File.ReadAllLines(full); }
+        catch (Exception e) when (e is IOException or UnauthorizedAccessException) { return null; }
+
+        var render = sceneType.GetMethod(nameof(Game.Render), BindingFlags.DeclaredOnly | BindingFlags.Instance | BindingFlags.Public, Type.EmptyTypes);
+        if (render != null && FirstLine(sceneType.Assembly, render) is int body)
+        {
+            for (int line = Math.Min(body, lines.Length); line >= Math.Max(1, body - 4); line--)
+                if (lines[line - 1].Contains("Render(", StringComparison.Ordinal)) return new(file, line, "Render", full);
+            return new(file, body, "Render", full);
+        }
+        var declaration = new System.Text.RegularExpressions.Regex($@"class\s+{sceneType.Name}");
+        int at = Array.FindIndex(lines, declaration.IsMatch);
+        return at < 0 ? null : new(file, at + 1, "class", full);
+    }
+
+    /// <summary>The line of <paramref name="method"/>'s first visible sequence point.</summary>
+    static int? FirstLine(Assembly assembly, MethodBase method)
+    {
+        var reader = Debug[assembly].Value.Pdb!.GetMetadataReader();
+        var info = reader.GetMethodDebugInformation(MetadataTokens.MethodDefinitionHandle(method.MetadataToken));
+        foreach (var point in info.GetSequencePoints())
+            if (!point.IsHidden) return point.StartLine;
+        return null;
+    }
+
     /// <summary>The PDB of <paramref name="assembly"/> and the repository root its paths start with (found from <paramref name="anchor"/>'s path).</summary>
     static (MetadataReaderProvider?, string?) OpenPdb(Assembly assembly, string anchor)
     {
@@ -73,8 +120,12 @@ public static class SceneSource
     /// <summary>"docs/chapters/1.4.md", the chapter page with the scene's picture and text.</summary>
     public static string DocsPage(SceneInfo scene) => $"docs/chapters/{scene.Chapter}.md";
 
-    /// <summary>The two lines the window prints when a scene starts.</summary>
-    public static string Describe(SceneInfo scene, Type sceneType) =>
-        $"  source: {SourceFile(sceneType) ?? $"{sceneType.FullName} in {sceneType.Assembly.GetName().Name}.dll"}{Environment.NewLine}" +
+    /// <summary>"path:line (Render)", or the class and its assembly for a scene from outside the repository.</summary>
+    public static string Name(SourceLocation? source, Type sceneType) =>
+        source != null ? $"{source} ({(source.What == "class" ? "the class" : "its Render")})" : $"{sceneType.FullName} in {sceneType.Assembly.GetName().Name}.dll";
+
+    /// <summary>The two lines the window prints when a scene starts; the path:line is one word, so a terminal makes it a link.</summary>
+    public static string Describe(SceneInfo scene, Type sceneType, SourceLocation? source) =>
+        $"  source: {Name(source, sceneType)}{Environment.NewLine}" +
         $"  docs:   {DocsPage(scene)} (section {scene.Section}, picture of {scene.Id})";
 }

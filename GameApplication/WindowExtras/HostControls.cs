@@ -28,6 +28,7 @@ public sealed class HostControls(MainGameWindow window)
         ("F5", "restart the scene"),
         ("F6", "exercise: student / reference"),
         ("F7", "exercise: side by side, diff, single"),
+        ("F10", "open the scene's source in $VISUAL/$EDITOR"),
         ("F12", "save a screenshot"),
         ("Alt+Enter", "fullscreen"),
         ("Escape", "close the browser, or quit"),
@@ -35,7 +36,7 @@ public sealed class HostControls(MainGameWindow window)
 
     /// <summary>The keys the window takes for itself, never passed to a scene.</summary>
     public static readonly IReadOnlySet<Key> HostOnlyKeys = new HashSet<Key>
-        { Key.F1, Key.F2, Key.Tab, Key.F3, Key.Pause, Key.Period, Key.F4, Key.F5, Key.F6, Key.F7, Key.F8, Key.F9, Key.Comma, Key.F12, Key.PageUp, Key.PageDown };
+        { Key.F1, Key.F2, Key.Tab, Key.F3, Key.Pause, Key.Period, Key.F4, Key.F5, Key.F6, Key.F7, Key.F8, Key.F9, Key.Comma, Key.F10, Key.F12, Key.PageUp, Key.PageDown };
 
     /// <summary>The key table on one line, printed when the window opens.</summary>
     public static string KeysLine => string.Join(", ", KeyTable.Select(k => $"{k.Keys} {k.Does}"));
@@ -80,6 +81,7 @@ public sealed class HostControls(MainGameWindow window)
         else if (key == Key.Comma) window.Timeline.StepBack();
         else if (key == Key.F8) window.Timeline.StartTyping();
         else if (key == Key.F9) window.Timeline.NextGolden();
+        else if (key == Key.F10) window.Editor.Open(navigator.Source, window.Notice);
         else if (key == Key.F12) window.Screenshot.Request(navigator.Scene.Id);
     }
 
@@ -87,19 +89,37 @@ public sealed class HostControls(MainGameWindow window)
     {
         var browser = navigator.Browser;
         if (e.IsChar) { browser.Type(e.Char); return; }
+        if (e.Wheel != 0) { browser.Move(-WheelRows * e.Wheel); return; }
+        if (e.Click is (int x, int y))
+        {
+            window.Input.TakeClick();
+            if (window.Overlay.ChoiceAt(x, y) is int clicked) Open(clicked);
+            return;
+        }
         switch (e.Key)
         {
             case Key.Escape or Key.F2 or Key.Tab: navigator.CloseBrowser(); break;
-            case Key.Enter or Key.KeypadEnter:
-                navigator.CloseBrowser();
-                if (browser.Highlighted is int chosen) SwitchTo(chosen);
-                break;
+            case Key.Enter or Key.KeypadEnter: Open(browser.Highlighted); break;
+            case Key.F8: if (Open(browser.Highlighted)) window.Timeline.StartTyping(); break;
+            case Key.F9: if (Open(browser.Highlighted)) window.Timeline.NextGolden(); break;
             case Key.Up: browser.Move(-1); break;
             case Key.Down: browser.Move(+1); break;
             case Key.PageUp: browser.Move(-10); break;
             case Key.PageDown: browser.Move(+10); break;
             case Key.BackSpace: browser.Backspace(); break;
         }
+    }
+
+    /// <summary>Rows the browser moves per notch of the mouse wheel.</summary>
+    public const int WheelRows = 3;
+
+    /// <summary>Closes the browser and switches to <paramref name="chosen"/>, if any; whether it did.</summary>
+    bool Open(int? chosen)
+    {
+        window.Navigator.CloseBrowser();
+        if (chosen is not int index) return false;
+        SwitchTo(index);
+        return true;
     }
 
     void SwitchTo(int index)

@@ -13,7 +13,7 @@ internal sealed class SceneNavigator(SceneInfo first)
     int index = Math.Max(SceneCatalog.IndexOf(first), 0);
     SceneInfo? outside = SceneCatalog.IndexOf(first) < 0 ? first : null;
 
-    public SceneBrowser Browser { get; } = new(SceneCatalog.All);
+    public SceneBrowser Browser { get; } = new(SceneCatalog.All, scene => GoldenPreviews.FirstGolden(scene));
     public bool Browsing { get; private set; }
 
     public SceneInfo Scene => outside ?? SceneCatalog.All[index];
@@ -54,10 +54,18 @@ internal sealed class SceneNavigator(SceneInfo first)
 
     public void CloseBrowser() => Browsing = false;
 
+    /// <summary>Where the running scene's code is (the student's in a comparison), or null for a class from outside the repository.</summary>
+    public SourceLocation? Source { get; private set; }
+
+    /// <summary>"path:line (its Render)" of the running scene, as the help shows it.</summary>
+    public string SourceName { get; private set; } = "";
+
     /// <summary>The two lines the window prints on every scene switch: what it teaches, and where its listing is.</summary>
     public void Describe(Game game)
     {
+        Source = SceneSource.Locate(game.GetType());
+        SourceName = SceneSource.Name(Source, game.GetType());
         Console.WriteLine($"{Scene.Section} {Scene.Title}: {Scene.Teaches}" + (Scene.Keys.Length > 0 ? $" Keys: {Scene.Keys}" : ""));
-        Console.WriteLine(SceneSource.Describe(Scene, game.GetType()));
+        Console.WriteLine(SceneSource.Describe(Scene, game.GetType(), Source));
     }
 }

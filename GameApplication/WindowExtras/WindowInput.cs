@@ -4,12 +4,21 @@ using OpenTK.Input;
 
 namespace GameApplication.WindowExtras;
 
-/// <summary>One key press or typed character, in the order the keyboard sent them, with the modifiers held at the time.</summary>
+/// <summary>One key press or typed character, in the order the keyboard sent them, with the modifiers held at the time;
+/// or a turn of the mouse wheel or a left click, which the host takes only in the browser.</summary>
 internal readonly record struct KeyEvent(Key Key, char Char, bool Alt, bool Ctrl)
 {
     public static KeyEvent Press(Key key, bool alt = false, bool ctrl = false) => new(key, '\0', alt, ctrl);
     public static KeyEvent Typed(char c) => new(Key.Unknown, c, false, false);
+    public static KeyEvent Wheeled(int notches) => new(Key.Unknown, '\0', false, false) { Wheel = notches };
+    public static KeyEvent Clicked(int x, int y) => new(Key.Unknown, '\0', false, false) { Click = (x, y) };
     public bool IsChar => Char != '\0';
+
+    /// <summary>Notches the wheel turned, away from the user positive; 0 for a key.</summary>
+    public int Wheel { get; init; }
+
+    /// <summary>Where the left button went down, in pixels from the window's top-left; null for a key.</summary>
+    public (int X, int Y)? Click { get; init; }
 }
 
 /// <summary>
@@ -40,7 +49,13 @@ internal sealed class WindowInput
         };
         window.KeyUp += (_, e) => Release(e.Key);
         window.KeyPress += (_, e) => hostEvents.Enqueue(KeyEvent.Typed(e.KeyChar));
-        window.MouseDown += (_, e) => { buttonsHeld.Add(e.Button); buttonsTapped.Add(e.Button); };
+        window.MouseDown += (_, e) =>
+        {
+            buttonsHeld.Add(e.Button);
+            buttonsTapped.Add(e.Button);
+            if (e.Button == MouseButton.Left) Click(e.X, e.Y);
+        };
+        window.MouseWheel += (_, e) => Wheel(e.Delta);
         window.MouseUp += (_, e) => buttonsHeld.Remove(e.Button);
         window.MouseMove += (_, e) => (mouseX, mouseY) = (e.X, e.Y);
     }
@@ -57,6 +72,22 @@ internal sealed class WindowInput
     }
 
     const int MaxQueuedPresses = 64;
+
+    /// <summary>A left click at (x, y), as the window's MouseDown event delivers it (and tests).</summary>
+    public void Click(int x, int y) => hostEvents.Enqueue(KeyEvent.Clicked(x, y));
+
+    /// <summary>The wheel turned <paramref name="notches"/>, as the window's MouseWheel event delivers it (and tests).</summary>
+    public void Wheel(int notches)
+    {
+        if (notches != 0) hostEvents.Enqueue(KeyEvent.Wheeled(notches));
+    }
+
+    /// <summary>The host took the left button's click (the browser): the game sees neither the tap nor the button held.</summary>
+    public void TakeClick()
+    {
+        buttonsTapped.Remove(MouseButton.Left);
+        buttonsHeld.Remove(MouseButton.Left);
+    }
 
     /// <summary>A character typed, as the window's KeyPress event delivers it.</summary>
     public void Type(char c) => hostEvents.Enqueue(KeyEvent.Typed(c));
@@ -87,6 +118,7 @@ internal sealed class WindowInput
         {
             gamePresses.Clear(); // the browser had them
             lastGameKeys.Clear();
+            buttonsTapped.Clear();
             return frame;
         }
         frame.Keys.UnionWith(keysHeld);

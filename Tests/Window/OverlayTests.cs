@@ -68,7 +68,7 @@ public class OverlayTests
     [Test]
     public void TextIsTheFontsGlyphsTexelForTexel()
     {
-        const string text = "Ag1.7x";
+        const string text = "Ag1.7xpqjy9";
         using var context = new OffscreenContext(200, 60);
         using var overlay = new OverlayText { Scale = 2 };
         var driver = new SceneDriver(new Game0());
@@ -85,10 +85,10 @@ public class OverlayTests
         for (int i = 0; i < text.Length; i++)
         {
             var glyph = AssetGen.Font.Glyph(text[i]);
-            for (int row = 0; row < 8; row++)
-                for (int col = 0; col < 6; col++)
+            for (int row = 0; row < OverlayText.LineHeight; row++)
+                for (int col = 0; col < OverlayText.CharWidth; col++)
                 {
-                    bool on = row < 7 && col < 5 && glyph[row][col] == '#';
+                    bool on = row < AssetGen.Font.Rows && col < 5 && glyph[row][col] == '#';
                     for (int dy = 0; dy < s; dy++)
                         for (int dx = 0; dx < s; dx++)
                         {
@@ -103,11 +103,31 @@ public class OverlayTests
     }
 
     [Test]
+    public void LowercaseDescendersReachBelowTheBaselineAndCapitalsAndDigitsAreAsBefore()
+    {
+        foreach (char c in "gjpqy")
+        {
+            var glyph = AssetGen.Font.Glyph(c);
+            Assert.That(glyph[AssetGen.Font.Baseline..].Any(r => r.Contains('#')), Is.True, $"'{c}' has a descender");
+        }
+        Assert.That(AssetGen.Font.Glyph('g'), Is.Not.EqualTo(AssetGen.Font.Glyph('9')), "'g' is not '9'");
+        Assert.That(AssetGen.Font.Glyph('g')[0..2], Is.All.EqualTo("....."), "'g' starts at the x-height, '9' at the cap height");
+        const string fixedCharacters = "ABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789";
+        foreach (char c in fixedCharacters + "aehx.,")
+            Assert.That(AssetGen.Font.Glyph(c)[AssetGen.Font.Baseline..], Is.All.EqualTo("....."), $"'{c}' stays above the baseline");
+        // Labels drawn with the font's capitals and digits must not change: the SHA-256 of their 7 rows as they were
+        // before the descenders came.
+        string rows = string.Join("\n", fixedCharacters.Select(c => string.Concat(AssetGen.Font.Glyph(c)[..AssetGen.Font.Baseline])));
+        Assert.That(Convert.ToHexStringLower(System.Security.Cryptography.SHA256.HashData(System.Text.Encoding.ASCII.GetBytes(rows))),
+            Is.EqualTo("a9e4237f4b718274cecda814c198a8bca72f27f34a360726520272197781f0b9"), "the capitals and digits");
+    }
+
+    [Test]
     public void OverlayFontLayoutIsTheGeneratorsFont()
     {
         Assert.That(AssetGen.Font.SheetCharacters, Is.EqualTo(OverlayText.Characters));
         var sheet = Png.Read(Path.Combine(TestContext.CurrentContext.TestDirectory, "Assets", "font.png"));
-        Assert.That((sheet.Width, sheet.Height), Is.EqualTo((128, 64)));
+        Assert.That((sheet.Width, sheet.Height), Is.EqualTo((128, 128)));
     }
 
     [Test]

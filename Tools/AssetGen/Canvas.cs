@@ -122,13 +122,13 @@ public sealed class Canvas
         Polygon(c, x0 + nx, y0 + ny, x1 + nx, y1 + ny, x1 - nx, y1 - ny, x0 - nx, y0 - ny);
     }
 
-    /// <summary>Draws text with the 5x7 <see cref="Font"/>, each font cell <paramref name="scale"/> pixels.</summary>
+    /// <summary>Draws text with the 5x7 <see cref="Font"/> (descenders below the baseline), each font cell <paramref name="scale"/> pixels.</summary>
     public void Text(string text, double x, double y, double scale, Rgba c)
     {
         foreach (char ch in text)
         {
             var rows = Font.Glyph(ch);
-            for (int row = 0; row < 7; row++)
+            for (int row = 0; row < Font.Rows; row++)
                 for (int col = 0; col < 5; col++)
                     if (rows[row][col] == '#') Rect(x + col * scale, y + row * scale, scale, scale, c);
             x += 6 * scale;

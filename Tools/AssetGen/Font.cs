@@ -2,6 +2,8 @@ namespace AssetGen;
 
 /// <summary>
 /// The project's own 5x7 pixel font: printable ASCII and the few other characters the catalogue's texts use.
+/// Capitals and digits fill the 7 rows down to the baseline; g, j, p, q and y reach 2 rows below it (without
+/// descenders a "g" reads as a "9"), so every glyph is <see cref="Rows"/> = 9 rows, the last two empty for the rest.
 /// The stand-in art writes with it, and <see cref="Sheet"/> lays it out as the window overlay's font texture.
 /// </summary>
 public static class Font
@@ -79,17 +81,17 @@ public static class Font
         ['c'] = [".....", ".....", ".###.", "#....", "#....", "#...#", ".###."],
         ['d'] = ["....#", "....#", ".##.#", "#..##", "#...#", "#...#", ".####"],
         ['e'] = [".....", ".....", ".###.", "#...#", "#####", "#....", ".###."],
-        ['g'] = [".....", ".####", "#...#", "#...#", ".####", "....#", ".###."],
+        ['g'] = [".....", ".....", ".####", "#...#", "#...#", "#...#", ".####", "....#", ".###."],
         ['h'] = ["#....", "#....", "#.##.", "##..#", "#...#", "#...#", "#...#"],
         ['i'] = ["..#..", ".....", ".##..", "..#..", "..#..", "..#..", ".###."],
-        ['j'] = ["...#.", ".....", "..##.", "...#.", "...#.", "#..#.", ".##.."],
+        ['j'] = ["...#.", ".....", "..##.", "...#.", "...#.", "...#.", "...#.", "#..#.", ".##.."],
         ['k'] = ["#....", "#....", "#..#.", "#.#..", "##...", "#.#..", "#..#."],
         ['l'] = [".##..", "..#..", "..#..", "..#..", "..#..", "..#..", ".###."],
         ['m'] = [".....", ".....", "##.#.", "#.#.#", "#.#.#", "#...#", "#...#"],
         ['n'] = [".....", ".....", "#.##.", "##..#", "#...#", "#...#", "#...#"],
         ['o'] = [".....", ".....", ".###.", "#...#", "#...#", "#...#", ".###."],
-        ['p'] = [".....", ".....", "####.", "#...#", "####.", "#....", "#...."],
-        ['q'] = [".....", ".....", ".##.#", "#..##", ".####", "....#", "....#"],
+        ['p'] = [".....", ".....", "####.", "#...#", "#...#", "#...#", "####.", "#....", "#...."],
+        ['q'] = [".....", ".....", ".####", "#...#", "#...#", "#...#", ".####", "....#", "....#"],
         ['r'] = [".....", ".....", "#.##.", "##..#", "#....", "#....", "#...."],
         ['s'] = [".....", ".....", ".###.", "#....", ".###.", "....#", "####."],
         ['t'] = [".#...", ".#...", "###..", ".#...", ".#...", ".#..#", "..##."],
@@ -97,7 +99,7 @@ public static class Font
         ['v'] = [".....", ".....", "#...#", "#...#", "#...#", ".#.#.", "..#.."],
         ['w'] = [".....", ".....", "#...#", "#...#", "#.#.#", "#.#.#", ".#.#."],
         ['x'] = [".....", ".....", "#...#", ".#.#.", "..#..", ".#.#.", "#...#"],
-        ['y'] = [".....", ".....", "#...#", "#...#", ".####", "....#", ".###."],
+        ['y'] = [".....", ".....", "#...#", "#...#", "#...#", "#...#", ".####", "....#", ".###."],
         ['z'] = [".....", ".....", "#####", "...#.", "..#..", ".#...", "#####"],
         ['{'] = ["...#.", "..#..", "..#..", ".#...", "..#..", "..#..", "...#."],
         ['|'] = ["..#..", "..#..", "..#..", "..#..", "..#..", "..#..", "..#.."],
@@ -113,8 +115,14 @@ public static class Font
         ['→'] = [".....", "..#..", "...#.", "#####", "...#.", "..#..", "....."],
     };
 
+    /// <summary>Rows of every glyph: 7 down to the baseline, then 2 for the descenders.</summary>
+    public const int Rows = 9, Baseline = 7;
+
+    /// <summary>The <see cref="Rows"/> rows of <paramref name="c"/>, '#' for a lit texel; a glyph without a descender has two empty rows last.</summary>
     public static string[] Glyph(char c) =>
-        Glyphs.TryGetValue(c, out var rows) ? rows : throw new ArgumentException($"the asset font has no glyph '{c}'", nameof(c));
+        Glyphs.TryGetValue(c, out var rows)
+            ? [.. rows, .. Enumerable.Repeat(".....", Rows - rows.Length)]
+            : throw new ArgumentException($"the asset font has no glyph '{c}'", nameof(c));
 
     /// <summary>
     /// The font texture's characters in cell order: printable ASCII from the space, then the extras.
@@ -123,21 +131,22 @@ public static class Font
     public static readonly string SheetCharacters =
         new string(Enumerable.Range(32, 95).Select(c => (char)c).ToArray()) + "°±·×é—→⊗";
 
-    /// <summary>Cells of the font texture: 16 across, 8x8 texels each, the glyph in the top-left 5x7.</summary>
-    public const int SheetColumns = 16, CellSize = 8;
+    /// <summary>Cells of the font texture: 16 across, 8x10 texels each, the glyph in the top-left 5x9.</summary>
+    public const int SheetColumns = 16, CellWidth = 8, CellHeight = 10;
 
     /// <summary>
-    /// The overlay's font texture, 128x64 RGBA: white glyph texels with alpha 255, everything else
-    /// transparent black, so alpha testing draws exactly the font's pixels.
+    /// The overlay's font texture, 128x128 RGBA (a power of two for OpenGL 1.x; the 7 rows of cells fill its top 70
+    /// texels): white glyph texels with alpha 255, everything else transparent black, so alpha testing draws exactly
+    /// the font's pixels.
     /// </summary>
     public static GameFramework.Imaging.RgbaImage Sheet()
     {
-        var image = new GameFramework.Imaging.RgbaImage(SheetColumns * CellSize, 8 * CellSize);
+        var image = new GameFramework.Imaging.RgbaImage(SheetColumns * CellWidth, 128);
         for (int i = 0; i < SheetCharacters.Length; i++)
         {
             var rows = Glyph(SheetCharacters[i]);
-            int x0 = i % SheetColumns * CellSize, y0 = i / SheetColumns * CellSize;
-            for (int row = 0; row < 7; row++)
+            int x0 = i % SheetColumns * CellWidth, y0 = i / SheetColumns * CellHeight;
+            for (int row = 0; row < Rows; row++)
                 for (int col = 0; col < 5; col++)
                     if (rows[row][col] == '#')
                     {
