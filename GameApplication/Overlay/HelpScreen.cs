@@ -108,13 +108,13 @@ public static class HelpScreen
     static bool IsBreak(char c) => c is '/' or '\\' or '-' or '_' or '.' or ':';
 
     /// <summary>How many characters of <paramref name="word"/> (longer than <paramref name="columns"/>) go on this line:
-    /// up to and with its last '/' that fits, or its last other separator, in the line's second half; else all but
-    /// one column, left for the hyphen.</summary>
+    /// up to and with its last '/' that fits (a path breaks between folders), or its last other separator in the
+    /// line's second half; else all but one column, left for the hyphen.</summary>
     static int BreakLongWord(string word, int columns)
     {
         if (columns < 2) return 1;
         int slash = word.LastIndexOfAny(['/', '\\'], columns - 1);
-        if (slash >= columns / 2) return slash + 1;
+        if (slash > 0) return slash + 1;
         for (int i = columns - 1; i >= columns / 2; i--)
             if (IsBreak(word[i])) return i + 1;
         return columns - 1;

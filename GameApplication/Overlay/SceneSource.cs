@@ -80,7 +80,7 @@ public static class SceneSource
                 if (lines[line - 1].Contains("Render(", StringComparison.Ordinal)) return new(file, line, "Render", full);
             return new(file, body, "Render", full);
         }
-        var declaration = new System.Text.RegularExpressions.Regex($@"class\s+{sceneType.Name}");
+        var declaration = new System.Text.RegularExpressions.Regex($@"\bclass\s+{sceneType.Name}\b");
         int at = Array.FindIndex(lines, declaration.IsMatch);
         return at < 0 ? null : new(file, at + 1, "class", full);
     }

@@ -19,22 +19,27 @@ internal sealed class WindowOverlay : IDisposable
         if (seconds > 0) fps = fps == 0 ? 1 / seconds : fps * 0.9 + 0.1 / seconds;
     }
 
-    /// <summary>The browser's lines as last drawn and the drawable's height then, for a click.</summary>
-    (IReadOnlyList<OverlayLine> Lines, int Height) browserShown = ([], 0);
+    /// <summary>The lines last drawn, the drawable's height then and where the panel was, for a click and for tests.</summary>
+    (IReadOnlyList<OverlayLine> Lines, int Height, bool AtBottom) shown = ([], 0, false);
+
+    /// <summary>The lines on screen: what the last <see cref="Draw"/> drew.</summary>
+    public IReadOnlyList<OverlayLine> Shown => shown.Lines;
 
     public void Draw(SceneNavigator navigator, HostStatus status, string? notice, int w, int h)
     {
-        browserShown = ([], 0);
+        IReadOnlyList<OverlayLine> lines = [];
+        bool atBottom = false;
         if (navigator.Browsing)
-        {
-            var lines = navigator.Browser.Lines(text.Rows(h), text.Columns(w), Cli.GalleryCommand.ChapterTitles);
-            text.Draw(lines, w, h);
-            browserShown = (lines, h);
-        }
+            lines = navigator.Browser.Lines(text.Rows(h), text.Columns(w), Cli.GalleryCommand.ChapterTitles);
         else if (ShowingHelp)
-            text.Draw(HelpScreen.Lines(navigator.Scene, navigator.Position, status, HostControls.KeyTable, text.Columns(w), navigator.SourceName), w, h);
-        else if (StatusLines(status, notice, text.Columns(w)) is { Count: > 0 } lines)
-            text.Draw(lines, w, h, atBottom: true);
+            lines = HelpScreen.Lines(navigator.Scene, navigator.Position, status, HostControls.KeyTable, text.Columns(w), navigator.SourceName);
+        else
+        {
+            lines = StatusLines(status, notice, text.Columns(w));
+            atBottom = true;
+        }
+        text.Draw(lines, w, h, atBottom);
+        shown = (lines, h, atBottom);
     }
 
     /// <summary>The status line while paused, slowed, comparing or typing a frame number, wrapped; the comparison's verdict; the notice (F12, F10) under it.</summary>
@@ -52,12 +57,12 @@ internal sealed class WindowOverlay : IDisposable
         return lines;
     }
 
-    /// <summary>What the browser line drawn at pixel (x, y) from the window's top-left chooses (a catalogue index), or null.</summary>
+    /// <summary>What the line on screen at pixel (x, y) from the window's top-left chooses (a browser row: a catalogue index), or null.</summary>
     public int? ChoiceAt(int x, int y) =>
-        text.LineAt(browserShown.Lines, browserShown.Height, atBottom: false, x, y) is int row ? browserShown.Lines[row].Choice : null;
+        text.LineAt(shown.Lines, shown.Height, shown.AtBottom, x, y) is int row ? shown.Lines[row].Choice : null;
 
-    /// <summary>The browser's lines as last drawn (what is on screen).</summary>
-    public IReadOnlyList<OverlayLine> BrowserShown => browserShown.Lines;
+    /// <summary>The top of line <paramref name="row"/> of the lines on screen, in pixels from the window's top (for tests that click it).</summary>
+    public int LineTop(int row) => text.Margin + text.Margin + row * OverlayText.LineHeight * text.Scale;
 
     /// <summary>The exercise comparison's side-by-side and diff images.</summary>
     public void DrawImages(IReadOnlyList<(GameFramework.Imaging.RgbaImage Image, int X, int Y, float Scale)> images, int w, int h) =>

@@ -1,6 +1,7 @@
 using GameApplication;
 using GameApplication.Overlay;
 using GameApplication.WindowExtras;
+using GameFramework;
 using GameFramework.Imaging;
 using GameHosting;
 using OpenTK.Graphics.OpenGL;
@@ -15,7 +16,16 @@ namespace Tests.Window;
 public class TextFitTests
 {
     const int H = 600;
-    static readonly HostStatus Status = new(1234, 59.6, Paused: true, SlowMotion: true, "student: box-demo  F6: reference  diff 12.34 %", "42");
+    static readonly HostStatus Status = new(1234, 59.6, Paused: true, SlowMotion: true, "student: box-demo  F6: reference  diff 12.34 %", "42",
+        [new("FAIL  rubric at frames 0, 30: 1/2 items", false), new("- FAIL  culled: 20133 px drawn in frame 30 against 20133 in frame 0", false),
+         new("frame 30: 87.431% of pixels match the reference (shown only: the rubric judges)", null)]);
+
+    /// <summary>The help's source line: a path longer than the narrowest window's line.</summary>
+    static string Source(SceneInfo scene)
+    {
+        var type = scene.Create().GetType();
+        return SceneSource.Name(SceneSource.Locate(type), type);
+    }
 
     static IEnumerable<TestCaseData> Layouts()
     {
@@ -34,11 +44,11 @@ public class TextFitTests
         switch (what)
         {
             case "help":
-                return (HelpScreen.Lines(scene, "15/163", Status, HostControls.KeyTable, columns),
-                        HelpScreen.Lines(scene, "15/163", Status, HostControls.KeyTable, 100_000));
+                return (HelpScreen.Lines(scene, "15/163", Status, HostControls.KeyTable, columns, Source(scene)),
+                        HelpScreen.Lines(scene, "15/163", Status, HostControls.KeyTable, 100_000, Source(scene)));
             case "status":
-                return (HelpScreen.Wrap(HelpScreen.StatusLine(Status), columns).Select(OverlayLine.Plain).ToList(),
-                        [OverlayLine.Plain(HelpScreen.StatusLine(Status))]);
+                const string notice = "F10: set $VISUAL or $EDITOR (e.g. export EDITOR=nano) to open GameApplication/Chapters/C05_Transformations/MrRoboto.cs:120";
+                return (WindowOverlay.StatusLines(Status, notice, columns), WindowOverlay.StatusLines(Status, notice, 100_000));
             default:
                 var browser = new SceneBrowser(SceneCatalog.All);
                 browser.Open(SceneCatalog.IndexOf(scene));
@@ -62,13 +72,56 @@ public class TextFitTests
         Assert.That(right, Is.GreaterThan(width / 4), "some text was drawn");
         Assert.That(right, Is.LessThan(width), $"the {what} text runs past the {width} px window");
 
+        AssertWholeWords(lines, whole);
+    }
+
+    /// <summary>
+    /// Every word of <paramref name="lines"/> is a word of <paramref name="whole"/>, or a whole word before "..." at a
+    /// line's end, or a word longer than a line broken visibly: its pieces end in '/' (or another separator) or in an
+    /// added '-', and joined with the next line's first word they make the word again.
+    /// </summary>
+    static void AssertWholeWords(IReadOnlyList<OverlayLine> lines, IReadOnlyList<OverlayLine> whole)
+    {
         var words = whole.SelectMany(l => l.Text.Split(' ', StringSplitOptions.RemoveEmptyEntries)).ToHashSet();
+        string pending = "";
         foreach (var line in lines)
-            foreach (var word in line.Text.Split(' ', StringSplitOptions.RemoveEmptyEntries))
+        {
+            var lineWords = line.Text.Split(' ', StringSplitOptions.RemoveEmptyEntries);
+            for (int i = 0; i < lineWords.Length; i++)
             {
-                string w = word.EndsWith("...", StringComparison.Ordinal) && line.Text.EndsWith(word, StringComparison.Ordinal) && !words.Contains(word) ? word[..^3] : word;
-                Assert.That(words, Does.Contain(w), $"'{word}' in \"{line.Text}\" is a cut word");
+                string word = pending + lineWords[i];
+                bool continued = pending.Length > 0;
+                pending = "";
+                if (words.Contains(word)) continue;
+                bool last = i == lineWords.Length - 1 && line.Text.EndsWith(lineWords[i], StringComparison.Ordinal);
+                if (last && word.EndsWith("...", StringComparison.Ordinal) && words.Contains(word[..^3])) continue;
+                if (last && word.Length > 1 && word[^1] is '-' or '/' or '\\' or '_' or '.' or ':' && words.Any(w => w.StartsWith(word.TrimEnd('-'), StringComparison.Ordinal)))
+                {
+                    pending = word[^1] == '-' && !words.Any(w => w.StartsWith(word, StringComparison.Ordinal)) ? word[..^1] : word;
+                    continue;
+                }
+                Assert.Fail($"'{lineWords[i]}' in \"{line.Text}\" is a cut word{(continued ? " (continuing the line before)" : "")}");
             }
+        }
+        Assert.That(pending, Is.Empty, "a broken word goes on on the next line");
+    }
+
+    [Test]
+    public void AWordLongerThanALineIsBrokenVisiblyAndNothingIsLost()
+    {
+        const string path = "GameApplication/Chapters/C05_Transformations/MrRoboto.cs:120";
+        var pieces = HelpScreen.Wrap($"source: {path} (its Render)", 24).ToList();
+        Assert.That(pieces, Has.All.Length.LessThanOrEqualTo(24));
+        Assert.That(pieces, Is.EqualTo(new[] { "source:", "GameApplication/", "Chapters/", "C05_Transformations/", "MrRoboto.cs:120 (its", "Render)" }),
+            "a path breaks after a folder's '/'");
+        AssertWholeWords(pieces.Select(OverlayLine.Plain).ToList(), [OverlayLine.Plain($"source: {path} (its Render)")]);
+
+        const string word = "Supercalifragilisticexpialidocious";
+        var hyphenated = HelpScreen.Wrap(word, 10).ToList();
+        Assert.That(hyphenated, Is.EqualTo(new[] { "Supercali-", "fragilist-", "icexpiali-", "docious" }), "no separator: a hyphen marks each break");
+        Assert.That(string.Concat(hyphenated.Select(p => p.TrimEnd('-'))), Is.EqualTo(word), "nothing lost");
+        Assert.That(HelpScreen.Abbreviate(word, 10), Is.EqualTo("Superca..."), "an abbreviated first word ends in '...'");
+        Assert.That(HelpScreen.Wrap("a/b", 1).ToList(), Is.EqualTo(new[] { "a", "/", "b" }), "one column: a character a line");
     }
 
     [Test]
