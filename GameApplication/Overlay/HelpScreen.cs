@@ -41,7 +41,7 @@ public static class HelpScreen
         void Add(string text, Color color) { foreach (var l in Wrap(text, columns)) lines.Add(new(l, color)); }
         Add($"{scene.Section} {scene.SectionTitle}", Heading);
         Add(scene.Title + (scene.IsExercise ? " (exercise)" : "") + $"   [{scene.Id}{(position != null ? $", {position}" : "")}]", Color.White);
-        if (source != null) Add($"Source: {source}  {SourceEditor.Key} opens it", Key);
+        if (source != null) Add($"Source: {source}, {SourceEditor.Key} opens it", Key);
         lines.Add(OverlayLine.Plain(""));
         Add(scene.Teaches, Color.White);
         lines.Add(OverlayLine.Plain(""));

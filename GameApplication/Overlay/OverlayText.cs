@@ -40,8 +40,8 @@ public sealed class OverlayText : IDisposable
     /// <summary>The top-left texel of cell <paramref name="cell"/> in the font texture.</summary>
     public static (int X, int Y) CellCorner(int cell) => (cell % SheetColumns * CellWidth, cell / SheetColumns * CellHeight);
 
-    /// <summary>Screen pixels per font texel.</summary>
-    public int Scale { get; init; } = 2;
+    /// <summary>Screen pixels per font texel (2; the window's help drops to 1 where it would not fit the window's height).</summary>
+    public int Scale { get; set; } = 2;
     public int Margin => 4 * Scale;
 
     // Its own manager: a scene's TextureManager.Instance shuts down with the scene, the overlay's font stays.

@@ -13,8 +13,8 @@ namespace GameApplication.Overlay;
 public sealed class SceneBrowser(IReadOnlyList<SceneInfo> scenes, Func<SceneInfo, string?>? preview = null)
 {
     /// <summary>The hint under the header: every key the browser takes, and the timeline's keys of the scene it opens.</summary>
-    public const string Hint = "type to filter (id, title, section)  Up/Down PageUp/PageDown or the wheel move  Enter or a click open  " +
-        "F8 open at frame N  F9 open at its next golden frame  (in the scene: , one frame back)  Esc/F2 close";
+    public const string Hint = "type to filter (id, title, section)  Up/Down PageUp/PageDown wheel: move  Enter/click: open  " +
+        "F8/F9: open at frame N/next golden (, steps back)  Esc/F2: close";
 
     static readonly Color Chapter = Color.FromArgb(255, 230, 90), Selected = Color.FromArgb(120, 255, 120), Dim = Color.FromArgb(190, 190, 190);
 

@@ -28,7 +28,7 @@ public sealed class HostControls(MainGameWindow window)
         ("F5", "restart the scene"),
         ("F6", "exercise: student / reference"),
         ("F7", "exercise: side by side, diff, single"),
-        ("F10", "open the scene's source in $VISUAL/$EDITOR"),
+        ("F10", "open the source in $VISUAL/$EDITOR"),
         ("F12", "save a screenshot"),
         ("Alt+Enter", "fullscreen"),
         ("Escape", "close the browser, or quit"),

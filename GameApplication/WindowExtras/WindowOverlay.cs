@@ -29,10 +29,11 @@ internal sealed class WindowOverlay : IDisposable
     {
         IReadOnlyList<OverlayLine> lines = [];
         bool atBottom = false;
+        text.Scale = DefaultScale;
         if (navigator.Browsing)
             lines = navigator.Browser.Lines(text.Rows(h), text.Columns(w), Cli.GalleryCommand.ChapterTitles);
         else if (ShowingHelp)
-            lines = HelpScreen.Lines(navigator.Scene, navigator.Position, status, HostControls.KeyTable, text.Columns(w), navigator.SourceName);
+            lines = FitHeight(text, columns => HelpScreen.Lines(navigator.Scene, navigator.Position, status, HostControls.KeyTable, columns, navigator.SourceName), w, h);
         else
         {
             lines = StatusLines(status, notice, text.Columns(w));
@@ -55,6 +56,20 @@ internal sealed class WindowOverlay : IDisposable
         }
         if (notice != null) lines.AddRange(HelpScreen.Wrap(notice, columns).Select(l => new OverlayLine(l, Color.FromArgb(255, 230, 90))));
         return lines;
+    }
+
+    const int DefaultScale = 2;
+
+    /// <summary>
+    /// <paramref name="layout"/>'s lines for the width at the overlay's scale, or, where they are more than the window's
+    /// height holds (the help at 600 px high), laid out again at half the scale: every line whole on screen, smaller.
+    /// </summary>
+    public static IReadOnlyList<OverlayLine> FitHeight(OverlayText text, Func<int, IReadOnlyList<OverlayLine>> layout, int w, int h)
+    {
+        var lines = layout(text.Columns(w));
+        if (lines.Count <= text.Rows(h) || text.Scale == 1) return lines;
+        text.Scale = 1;
+        return layout(text.Columns(w));
     }
 
     /// <summary>What the line on screen at pixel (x, y) from the window's top-left chooses (a browser row: a catalogue index), or null.</summary>

@@ -40,24 +40,6 @@ public class BrowserPreviewTests
         Assert.That(GoldenPreviews.Thumbnail(notPng, 24, 18), Is.Null, "an unreadable file: no preview, no error");
     }
 
-    static MainGameWindow OpenWindow(string sceneId)
-    {
-        if (string.IsNullOrEmpty(Environment.GetEnvironmentVariable("DISPLAY")))
-            Assert.Ignore("no X display (DISPLAY is not set): the window test runs under Xvfb, as .ci/run does");
-        var window = MainGameWindow.Open(SceneCatalog.Find(sceneId));
-        window.Visible = true;
-        window.ProcessEvents();
-        window.StartScene();
-        return window;
-    }
-
-    static void Tap(MainGameWindow window, Key key)
-    {
-        window.Input.Press(key);
-        window.Input.Release(key);
-        window.Tick(0);
-    }
-
     /// <summary>Renders the scene and the overlay (as a frame of the window does) and reads the window back.</summary>
     static RgbaImage Frame(MainGameWindow window)
     {
@@ -70,10 +52,10 @@ public class BrowserPreviewTests
     [Test]
     public void PreviewsAreDrawnInTheRowsAndTheWheelAndAClickChoose()
     {
-        using var window = OpenWindow("primitives-sample");
+        using var window = TestWindow.Open("primitives-sample");
         try
         {
-            Tap(window, Key.F2);
+            TestWindow.Tap(window, Key.F2);
             Assert.That(window.Navigator.Browsing, Is.True);
             RgbaImage shot = null!;
             for (int i = 0; i < 12; i++) shot = Frame(window); // the previews are read a few a frame
@@ -114,7 +96,7 @@ public class BrowserPreviewTests
             Assert.That((window.Navigator.Browsing, window.Navigator.Index, window.Loop!.Frame), Is.EqualTo((false, chosen, 0)), "the clicked row's scene, from frame 0");
 
             // A click outside every row chooses nothing.
-            Tap(window, Key.F2);
+            TestWindow.Tap(window, Key.F2);
             Frame(window);
             window.Input.Click(window.ClientSize.Width - 2, window.ClientSize.Height - 2);
             window.Tick(0);
@@ -122,7 +104,7 @@ public class BrowserPreviewTests
 
             // F9 opens the highlighted scene at its next golden frame after 0.
             foreach (char c in "snow") window.Input.Type(c);
-            Tap(window, Key.F9);
+            TestWindow.Tap(window, Key.F9);
             var snow = SceneCatalog.Find("snow");
             Assert.That((window.Navigator.Browsing, window.Navigator.Scene.Id), Is.EqualTo((false, "snow")));
             Assert.That(window.Loop!.Frame, Is.EqualTo(snow.GoldenFrames.Where(g => g > 0).Min()));

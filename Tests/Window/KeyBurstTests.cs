@@ -86,21 +86,10 @@ public class KeyBurstTests
         Assert.That(input.TakeHostEvents(), Is.Empty, "each event is handed out once");
     }
 
-    static MainGameWindow OpenWindow(string sceneId)
-    {
-        if (string.IsNullOrEmpty(Environment.GetEnvironmentVariable("DISPLAY")))
-            Assert.Ignore("no X display (DISPLAY is not set): the window test runs under Xvfb, as .ci/run does");
-        var window = MainGameWindow.Open(SceneCatalog.Find(sceneId));
-        window.Visible = true;
-        window.ProcessEvents();
-        window.StartScene();
-        return window;
-    }
-
     [Test]
     public void BurstsInsideOneFrameReachTheBrowserAndTheLoopEachOnce()
     {
-        using var window = OpenWindow("primitives-sample");
+        using var window = TestWindow.Open("primitives-sample");
         try
         {
             // 5 x `.` in one frame: paused, five steps.

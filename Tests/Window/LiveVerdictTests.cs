@@ -21,15 +21,11 @@ public class LiveVerdictTests
     /// <summary>The window on <paramref name="exerciseId"/> with <paramref name="student"/>, side by side at frame 0: the lines the overlay drew, and the verdict behind them.</summary>
     static (IReadOnlyList<OverlayLine> Shown, GameApplication.Grading.ExerciseResult? Result) SideBySide(string exerciseId, ExerciseImplementation student)
     {
-        if (string.IsNullOrEmpty(Environment.GetEnvironmentVariable("DISPLAY")))
-            Assert.Ignore("no X display (DISPLAY is not set): the window test runs under Xvfb, as .ci/run does");
+        TestWindow.RequireDisplay();
         Assert.That(student.Create, Is.Not.Null, student.Problem);
-        using var window = MainGameWindow.OpenComparison(SceneCatalog.Find(exerciseId), student);
+        using var window = TestWindow.Started(MainGameWindow.OpenComparison(SceneCatalog.Find(exerciseId), student));
         try
         {
-            window.Visible = true;
-            window.ProcessEvents();
-            window.StartScene();
             window.Comparison!.View = CompareView.Side;
             window.RenderGame();
             window.DrawOverlay();

@@ -105,21 +105,14 @@ public class SourceEditorTests
     [Test]
     public void F10InTheWindowOpensTheScenesRender()
     {
-        if (string.IsNullOrEmpty(Environment.GetEnvironmentVariable("DISPLAY")))
-            Assert.Ignore("no X display (DISPLAY is not set): the window test runs under Xvfb, as .ci/run does");
         var (folder, script) = FakeEditor("window");
-        using var window = MainGameWindow.Open(SceneCatalog.Find("primitives-sample"));
+        using var window = TestWindow.Open("primitives-sample");
         try
         {
-            window.Visible = true;
-            window.ProcessEvents();
-            window.StartScene();
             window.Editor = new SourceEditor { Environment = v => v == "EDITOR" ? script : null };
             var source = window.Navigator.Source!;
             Assert.That(window.Navigator.SourceName, Is.EqualTo($"{source} (its Render)"), "what the help shows");
-            window.Input.Press(Key.F10);
-            window.Input.Release(Key.F10);
-            window.Tick(0);
+            TestWindow.Tap(window, Key.F10);
             Assert.That(window.Notice.Text, Is.EqualTo($"opening {source} in fake-editor"), "said on screen");
             Assert.That(ArgumentsOf(folder), Is.EqualTo(new[] { $"+{source.Line}", source.FullPath }));
             Assert.That(File.ReadAllLines(source.FullPath)[source.Line - 1], Does.Contain("void Render("));

@@ -106,6 +106,22 @@ public class TextFitTests
         Assert.That(pending, Is.Empty, "a broken word goes on on the next line");
     }
 
+    [TestCase(500)]
+    [TestCase(800)]
+    [TestCase(1280)]
+    public void TheHelpFitsTheWindowsHeightToo(int width)
+    {
+        var scene = SceneCatalog.Find("mr-roboto");
+        using var overlay = new OverlayText();
+        var lines = WindowOverlay.FitHeight(overlay, columns => HelpScreen.Lines(scene, "15/163", Status, HostControls.KeyTable, columns, Source(scene)), width, H);
+        TestContext.Out.WriteLine($"help at {width}x{H}: {lines.Count} lines at scale {overlay.Scale}, {overlay.Rows(H)} fit");
+        Assert.That(lines.Count, Is.LessThanOrEqualTo(overlay.Rows(H)), "every line of the help is on screen");
+        Assert.That(lines.Max(l => l.Text.Length), Is.LessThanOrEqualTo(overlay.Columns(width)));
+        using var tall = new OverlayText();
+        WindowOverlay.FitHeight(tall, columns => HelpScreen.Lines(scene, "15/163", Status, HostControls.KeyTable, columns, Source(scene)), width, 1024);
+        if (width >= 800) Assert.That(tall.Scale, Is.EqualTo(2), "a window of 1024 px keeps the large font");
+    }
+
     [Test]
     public void AWordLongerThanALineIsBrokenVisiblyAndNothingIsLost()
     {
