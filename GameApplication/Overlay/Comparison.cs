@@ -114,7 +114,7 @@ public sealed class Comparison(SceneInfo exercise, ExerciseImplementation studen
         render(Reference!, $"{Exercise.Id} (reference)");
         var reference = View == CompareView.Reference ? null : FrameCapture.Read(w, h);
         Activate(window, reference: false);
-        if (student != null && reference != null) Judgement.Judge(window.Loop!.Frame, student, reference);
+        if (student != null && reference != null) Judgement.Judge(window.Loop!.Frame, student, reference, running: !window.Loop.Paused);
         if (View == CompareView.Side)
             drawImages([(student!, 0, h / 4, 0.5f), (reference!, w / 2, h / 4, 0.5f)]);
         else if (View == CompareView.Diff)

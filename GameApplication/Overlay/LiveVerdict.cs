@@ -29,11 +29,18 @@ public sealed class LiveVerdict(SceneInfo exercise, string studentName)
 
     bool ByRubric => Rubric.For(exercise.Id) != null;
 
-    /// <summary>Judges frame <paramref name="frame"/> as rendered by the student's scene and the reference (once per frame number).</summary>
-    public void Judge(int frame, RgbaImage student, RgbaImage reference)
+    /// <summary>Frames between two verdicts of a running scene: judging an 800x600 frame takes as long as some three frames
+    /// at 60 Hz, so a running scene is judged six times a second; a paused one at every step, and every golden frame.</summary>
+    public const int RunningEvery = 10;
+
+    /// <summary>Judges frame <paramref name="frame"/> as rendered by the student's scene and the reference (once per frame number;
+    /// while <paramref name="running"/>, every <see cref="RunningEvery"/> frames and at golden frames).</summary>
+    public void Judge(int frame, RgbaImage student, RgbaImage reference, bool running = false)
     {
-        if (goldens.Contains(frame)) seen[frame] = (student, reference);
+        bool golden = goldens.Contains(frame);
+        if (golden) seen[frame] = (student, reference);
         if (judged == frame) return;
+        if (running && !golden && judged is int last && frame > last && frame - last < RunningEvery) return;
         judged = frame;
         if (!ByRubric)
         {

@@ -137,15 +137,18 @@ public sealed class OverlayText : IDisposable
     /// <summary>The column a line's preview starts at, and its size in columns: the blank columns of a browser row before the id.</summary>
     public const int PreviewColumn = 2, PreviewColumns = 2;
 
-    /// <summary>Previews read per frame, at most: the browser's first frame does not wait for every picture at once.</summary>
-    const int PreviewsPerFrame = 4;
+    // The previews are read and shrunk on a thread of their own, one at a time (a golden takes some 0.2 s to decode):
+    // the browser opens at once and each row's picture appears when it is ready.
+    readonly Dictionary<string, Task<RgbaImage?>> previews = [];
+    Task reading = Task.CompletedTask;
 
-    readonly Dictionary<string, RgbaImage?> previews = [];
+    /// <summary>How many of the previews asked for are still being read.</summary>
+    public int PreviewsPending => previews.Values.Count(t => !t.IsCompleted);
 
     /// <summary>Each line's preview picture, a line high and 4:3, over its blank columns (drawn as pixels, untextured).</summary>
     void DrawPreviews(IReadOnlyList<OverlayLine> lines, int left, int top, int height)
     {
-        int h = (LineHeight - 1) * Scale, w = h * 4 / 3, read = 0;
+        int h = (LineHeight - 1) * Scale, w = h * 4 / 3;
         GL.Disable(EnableCap.Texture2D);
         GL.Disable(EnableCap.AlphaTest);
         GL.PixelStore(PixelStoreParameter.UnpackAlignment, 1);
@@ -154,12 +157,14 @@ public sealed class OverlayText : IDisposable
         for (int row = 0; row < lines.Count; row++)
         {
             if (lines[row].Preview is not { } path) continue;
-            if (!previews.TryGetValue(path, out var image))
+            if (!previews.TryGetValue(path, out var preview))
             {
-                if (read++ >= PreviewsPerFrame) continue; // the next frames read the rest
-                previews[path] = image = GoldenPreviews.Thumbnail(path, w, h);
+                var next = reading.ContinueWith(_ => GoldenPreviews.Thumbnail(path, w, h), CancellationToken.None,
+                    TaskContinuationOptions.None, TaskScheduler.Default);
+                previews[path] = preview = next;
+                reading = next;
             }
-            if (image == null) continue;
+            if (!preview.IsCompletedSuccessfully || preview.Result is not { } image || image.Height != h) continue;
             int x = left + Margin + PreviewColumn * CharWidth * Scale, y = top + Margin + row * LineHeight * Scale;
             GL.WindowPos2(x, height - y); // rows are stored top first: start at the top edge and go down
             GL.DrawPixels(image.Width, image.Height, PixelFormat.Rgba, PixelType.UnsignedByte, image.Pixels);

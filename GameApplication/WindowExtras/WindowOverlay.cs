@@ -60,6 +60,9 @@ internal sealed class WindowOverlay : IDisposable
 
     const int DefaultScale = 2;
 
+    /// <summary>How many browser previews are still being read.</summary>
+    public int PreviewsPending => text.PreviewsPending;
+
     /// <summary>
     /// <paramref name="layout"/>'s lines for the width at the overlay's scale, or, where they are more than the window's
     /// height holds (the help at 600 px high), laid out again at half the scale: every line whole on screen, smaller.

@@ -58,7 +58,11 @@ public class BrowserPreviewTests
             TestWindow.Tap(window, Key.F2);
             Assert.That(window.Navigator.Browsing, Is.True);
             RgbaImage shot = null!;
-            for (int i = 0; i < 12; i++) shot = Frame(window); // the previews are read a few a frame
+            // The previews are read on a thread of their own: frames go on until they are all there (at most a minute).
+            shot = Frame(window);
+            for (int i = 0; i < 1200 && window.Overlay.PreviewsPending > 0; i++) { Thread.Sleep(50); shot = Frame(window); }
+            Assert.That(window.Overlay.PreviewsPending, Is.Zero, "the previews were read");
+            shot = Frame(window);
             string path = Path.Combine(TestContext.CurrentContext.WorkDirectory, "browser-previews.png");
             GameHosting.Imaging.PngWriter.Write(path, shot);
             TestContext.AddTestAttachment(path, "the browser with its previews");

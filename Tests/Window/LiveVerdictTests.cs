@@ -78,6 +78,23 @@ public class LiveVerdictTests
     }
 
     [Test]
+    public void ARunningSceneIsJudgedEveryFewFramesAndAPausedOneAtEveryStep()
+    {
+        var same = new GameFramework.Imaging.RgbaImage(8, 6);
+        var other = new GameFramework.Imaging.RgbaImage(8, 6);
+        Array.Fill(other.Pixels, (byte)255);
+        var verdict = new LiveVerdict(SceneCatalog.Find("scale-quarter"), "x");
+        verdict.Judge(0, same, same, running: true);
+        Assert.That(verdict.Lines.Single().Text, Does.StartWith("PASS  frame 0: 100.000%"));
+        verdict.Judge(1, other, same, running: true);
+        Assert.That(verdict.Lines.Single().Text, Does.StartWith("PASS  frame 0:"), "running: not judged again one frame later");
+        verdict.Judge(LiveVerdict.RunningEvery, other, same, running: true);
+        Assert.That(verdict.Lines.Single().Text, Does.StartWith($"FAIL  frame {LiveVerdict.RunningEvery}: 0.000%"));
+        verdict.Judge(LiveVerdict.RunningEvery + 1, same, same);
+        Assert.That(verdict.Lines.Single().Text, Does.StartWith($"PASS  frame {LiveVerdict.RunningEvery + 1}:"), "paused: every step");
+    }
+
+    [Test]
     public void ARubricReadingTwoFramesWaitsForBoth()
     {
         // culling is judged on frames 0 and 30: at frame 0 alone there is no verdict yet, only what is missing.
