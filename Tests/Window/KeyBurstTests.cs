@@ -86,21 +86,10 @@ public class KeyBurstTests
         Assert.That(input.TakeHostEvents(), Is.Empty, "each event is handed out once");
     }
 
-    static MainGameWindow OpenWindow(string sceneId)
-    {
-        if (string.IsNullOrEmpty(Environment.GetEnvironmentVariable("DISPLAY")))
-            Assert.Ignore("no X display (DISPLAY is not set): the window test runs under Xvfb, as .ci/run does");
-        var window = MainGameWindow.Open(SceneCatalog.Find(sceneId));
-        window.Visible = true;
-        window.ProcessEvents();
-        window.StartScene();
-        return window;
-    }
-
     [Test]
     public void BurstsInsideOneFrameReachTheBrowserAndTheLoopEachOnce()
     {
-        using var window = OpenWindow("primitives-sample");
+        using var window = TestWindow.Open("primitives-sample");
         try
         {
             // 5 x `.` in one frame: paused, five steps.
@@ -125,7 +114,10 @@ public class KeyBurstTests
             Tap(window.Input, Key.Escape);
             Tap(window.Input, Key.Escape);
             window.Tick(0);
-            window.ProcessEvents(); // the close the second Escape asked for
+            // The close the second Escape asked for comes back from the X server as an event: process events until it
+            // arrives (at most two seconds; one pass is not always enough on a loaded machine).
+            window.ProcessEvents();
+            for (int i = 0; i < 100 && !window.IsExiting; i++) { Thread.Sleep(20); window.ProcessEvents(); }
             Assert.That((window.Navigator.Browsing, window.IsExiting), Is.EqualTo((false, true)), "Escape Escape closes the browser and quits");
         }
         finally
