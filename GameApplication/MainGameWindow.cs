@@ -15,7 +15,8 @@ namespace GameApplication;
 /// the offscreen host uses too, so the window's frame N is the offscreen frame N. What the companion adds to the
 /// book's window lives in classes of their own in <c>WindowExtras/</c>: <see cref="SceneNavigator"/> (which scene),
 /// <see cref="HostControls"/> and <see cref="WindowInput"/> (the companion's keys), <see cref="WindowOverlay"/>
-/// (help, browser, status line), <see cref="Comparison"/> (an exercise against its reference),
+/// (help, browser, status line, scrub bar), <see cref="Timeline"/> (jump, step back), <see cref="HotReload"/> (an edit
+/// applied by <c>dotnet watch</c> replays the scene), <see cref="Comparison"/> (an exercise against its reference),
 /// <see cref="StencilTarget"/>, <see cref="Screenshot"/> and <see cref="ScriptedFrames"/> (frames for tests).
 /// </summary>
 public sealed class MainGameWindow : GameWindow
@@ -40,6 +41,7 @@ public sealed class MainGameWindow : GameWindow
     internal Comparison? Comparison { get; private init; }
     internal Screenshot Screenshot { get; } = new();
     internal Timeline Timeline { get; }
+    internal HotReload HotReload { get; }
     internal InputScript? Script { get; set; } // scripted input instead of the keyboard (ScriptedFrames)
     internal bool ThrowGLErrors { get; set; }
     readonly HostControls controls;
@@ -53,6 +55,7 @@ public sealed class MainGameWindow : GameWindow
         Comparison = comparison;
         controls = new HostControls(this);
         Timeline = new Timeline(this);
+        HotReload = new HotReload(this);
         VSync = VSyncMode.On; // on by default, but take no chances
         Load += Initialize;
         UpdateFrame += Update;
@@ -115,7 +118,11 @@ public sealed class MainGameWindow : GameWindow
         Comparison?.Resize(this, drawingArea.Width, drawingArea.Height);
     }
 
-    void Initialize(object? sender, EventArgs e) => StartScene();
+    void Initialize(object? sender, EventArgs e)
+    {
+        StartScene();
+        HotReload.ResumeIfRestarted();
+    }
 
     void Update(object? sender, FrameEventArgs e) => Tick(e.Time);
 
@@ -167,6 +174,7 @@ public sealed class MainGameWindow : GameWindow
     internal void Tick(double realSeconds)
     {
         if (Loop == null) return;
+        HotReload.Tick();
         controls.Handle();
         Loop?.Advance(realSeconds, () => Script != null ? Script.FrameAt(Loop.Frame + 1) : Input.ForGame(hostHasKeys: Navigator.Browsing || Timeline.Typing));
     }

@@ -127,6 +127,23 @@ public sealed class OverlayText : IDisposable
         EndPass();
     }
 
+    /// <summary>Opaque rectangles (the scrub bar), each over the ones before it; y down from the drawable's top.</summary>
+    public void DrawRectangles(IReadOnlyList<(Rectangle Area, Color Color)> rectangles, int width, int height)
+    {
+        BeginPass(width, height);
+        GL.Begin(PrimitiveType.Quads);
+        foreach (var (area, color) in rectangles)
+        {
+            GL.Color4(color);
+            GL.Vertex2(area.Left, area.Top);
+            GL.Vertex2(area.Left, area.Bottom);
+            GL.Vertex2(area.Right, area.Bottom);
+            GL.Vertex2(area.Right, area.Top);
+        }
+        GL.End();
+        EndPass();
+    }
+
     /// <summary>Pushes all state and sets what the overlay needs: pixel-exact ortho, no lighting, depth, fog or textures.</summary>
     void BeginPass(int width, int height)
     {
