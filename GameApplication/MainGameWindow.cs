@@ -189,8 +189,9 @@ public sealed class MainGameWindow : GameWindow
         Screenshot.SaveIfRequested(w, h);
     }
 
-    internal void DrawOverlay() => Overlay.Draw(Navigator, new HostStatus(Loop?.Frame ?? 0, Overlay.Fps, Loop?.Paused ?? false,
-        Loop?.SlowMotion ?? false, Comparison?.Describe(), Timeline.Typed), Screenshot.Notice, ClientSize.Width, ClientSize.Height);
+    internal void DrawOverlay() => Overlay.Draw(Navigator, Status, Screenshot.Notice, ClientSize.Width, ClientSize.Height);
+
+    internal HostStatus Status => new(Loop?.Frame ?? 0, Overlay.Fps, Loop?.Paused ?? false, Loop?.SlowMotion ?? false, Comparison?.Describe(), Timeline.Typed);
 
     /// <summary>Renders, then reports a GL error once on the console (or throws it, under <see cref="ThrowGLErrors"/>).</summary>
     void RenderChecked(SceneDriver driver, string what)

@@ -30,6 +30,16 @@ public static class ScrubBar
     /// <summary>The left pixel column of <paramref name="frame"/>'s tick: frame 0 at the bar's left edge, the span's end at its right.</summary>
     public static int X(int frame, int span, Rectangle bar) => bar.Left + (int)((long)frame * (bar.Width - TickWidth) / span);
 
+    /// <summary>The frame under window pixel (x, y), or null off the bar (a few pixels around it count, as the marker stands out).</summary>
+    public static int? FrameAt(int x, int y, IReadOnlyCollection<int> goldens, int frame, int width)
+    {
+        var bar = Bar(width);
+        if (y < bar.Top - MarkerOverhang || y >= bar.Bottom + MarkerOverhang || x < bar.Left || x >= bar.Right) return null;
+        int span = Span(goldens, frame);
+        // The first frame whose tick starts at x or right of it: a click on a tick goes to its frame, where a frame is a pixel or more wide.
+        return (int)Math.Clamp(((long)(x - bar.Left) * span + bar.Width - TickWidth - 1) / (bar.Width - TickWidth), 0, span);
+    }
+
     /// <summary>The rectangles to draw, in order (later ones over earlier ones).</summary>
     public static IReadOnlyList<(Rectangle Area, Color Color)> Layout(IReadOnlyCollection<int> goldens, int frame, int width)
     {

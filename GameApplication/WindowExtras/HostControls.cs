@@ -22,6 +22,7 @@ public sealed class HostControls(MainGameWindow window)
         (",", "one frame back (replayed from 0)"),
         ("F8", "go to frame: type its number, Enter"),
         ("F9", "next golden frame"),
+        ("click the top bar", "paused: go to that frame"),
         ("F4", "slow motion (x0.25) on/off"),
         ("PageDown/PageUp", "next/previous scene"),
         ("Ctrl+PageDown/PageUp", "next/previous chapter"),
@@ -50,6 +51,12 @@ public sealed class HostControls(MainGameWindow window)
             else if (window.Timeline.Typing) window.Timeline.Handle(e);
             else if (!e.IsChar) HandleKey(e);
         }
+        foreach (var (x, y) in window.Input.TakeHostClicks())
+            if (!window.Navigator.Browsing && window.Loop != null && window.Overlay.ScrubBarFrameAt(window, x, y) is int frame)
+            {
+                window.Input.ForgetTap(OpenTK.Input.MouseButton.Left);
+                window.Timeline.JumpTo(frame);
+            }
     }
 
     void HandleKey(KeyEvent e)

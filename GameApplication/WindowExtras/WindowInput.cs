@@ -27,6 +27,7 @@ internal sealed class WindowInput
     readonly Queue<Key> gamePresses = new();
     readonly HashSet<Key> lastGameKeys = []; // the keys down in the game's last step
     readonly HashSet<MouseButton> buttonsTapped = [];
+    readonly Queue<(int X, int Y)> hostClicks = new();
     int mouseX, mouseY;
     bool alt, ctrl;
 
@@ -40,7 +41,7 @@ internal sealed class WindowInput
         };
         window.KeyUp += (_, e) => Release(e.Key);
         window.KeyPress += (_, e) => hostEvents.Enqueue(KeyEvent.Typed(e.KeyChar));
-        window.MouseDown += (_, e) => { buttonsHeld.Add(e.Button); buttonsTapped.Add(e.Button); };
+        window.MouseDown += (_, e) => Click(e.Button, e.X, e.Y);
         window.MouseUp += (_, e) => buttonsHeld.Remove(e.Button);
         window.MouseMove += (_, e) => (mouseX, mouseY) = (e.X, e.Y);
     }
@@ -57,6 +58,25 @@ internal sealed class WindowInput
     }
 
     const int MaxQueuedPresses = 64;
+
+    /// <summary>A mouse button going down at window pixel (x, y), y down: the game's, and the host's left clicks (the scrub bar).</summary>
+    public void Click(MouseButton button, int x, int y)
+    {
+        buttonsHeld.Add(button);
+        buttonsTapped.Add(button);
+        if (button == MouseButton.Left) hostClicks.Enqueue((x, y));
+    }
+
+    /// <summary>The host's left clicks since its last look, in order.</summary>
+    public (int X, int Y)[] TakeHostClicks()
+    {
+        var clicks = hostClicks.ToArray();
+        hostClicks.Clear();
+        return clicks;
+    }
+
+    /// <summary>A click the host used (on the scrub bar) is not the game's.</summary>
+    public void ForgetTap(MouseButton button) => buttonsTapped.Remove(button);
 
     /// <summary>A character typed, as the window's KeyPress event delivers it.</summary>
     public void Type(char c) => hostEvents.Enqueue(KeyEvent.Typed(c));

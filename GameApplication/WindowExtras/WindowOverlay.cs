@@ -32,6 +32,14 @@ internal sealed class WindowOverlay : IDisposable
         }
     }
 
+    /// <summary>The frame a click at (x, y) goes to while the scrub bar is up, or null.</summary>
+    public int? ScrubBarFrameAt(MainGameWindow window, int x, int y)
+    {
+        var status = window.Status;
+        return !ShowingHelp && ShowsScrubBar(status)
+            ? ScrubBar.FrameAt(x, y, window.Navigator.Scene.GoldenFrames, status.Frame, window.ClientSize.Width) : null;
+    }
+
     /// <summary>The scrub bar is up whenever the status line is (paused, slowed, comparing, typing a frame), as the timeline's keys pause.</summary>
     public static bool ShowsScrubBar(HostStatus status) => status.Paused || status.SlowMotion || status.Mode != null || status.TypedFrame != null;
 

@@ -33,6 +33,19 @@ public class ScrubBarTests
             "frame 0 at the left edge, the span's end at the right");
     }
 
+    [TestCase(800, 120)]
+    [TestCase(500, 120)]
+    [TestCase(1280, 600)]
+    public void AClickOnATickGoesToItsFrame(int width, int span)
+    {
+        var bar = ScrubBar.Bar(width);
+        int[] goldens = [0, span];
+        for (int frame = 0; frame <= span; frame++)
+            Assert.That(ScrubBar.FrameAt(ScrubBar.X(frame, span, bar), bar.Top + 1, goldens, 0, width), Is.EqualTo(frame));
+        Assert.That(ScrubBar.FrameAt(bar.Left, bar.Bottom + ScrubBar.MarkerOverhang, goldens, 0, width), Is.Null, "below the bar");
+        Assert.That(ScrubBar.FrameAt(bar.Right, bar.Top, goldens, 0, width), Is.Null, "right of the bar");
+    }
+
     /// <summary>The left columns of the runs of <paramref name="color"/> along row <paramref name="y"/>.</summary>
     static List<int> RunsOf(RgbaImage image, int y, Color color)
     {
@@ -110,6 +123,14 @@ public class ScrubBarTests
             Check(last, atLast, "golden jump");
             Tap(window, Key.Comma);
             Check(last - 1, beforeLast, "step back");
+
+            // A click on the bar goes to the frame under it; the scene does not see the click as its own.
+            window.Input.Click(MouseButton.Left, ScrubBar.X(42, span, bar), bar.Top + bar.Height / 2);
+            window.Tick(0);
+            Assert.That((window.Loop!.Frame, window.Loop.Paused), Is.EqualTo((42, true)), "a click on the tick of frame 42");
+            window.Input.Click(MouseButton.Left, ScrubBar.X(60, span, bar), bar.Bottom + 20);
+            window.Tick(0);
+            Assert.That(window.Loop.Frame, Is.EqualTo(42), "a click below the bar is the scene's");
         }
         finally
         {
