@@ -39,7 +39,9 @@ public sealed class MainGameWindow : GameWindow
     internal WindowInput Input { get; } = new();
     internal WindowOverlay Overlay { get; } = new();
     internal Comparison? Comparison { get; private init; }
-    internal Screenshot Screenshot { get; } = new();
+    internal OnScreenNotice Notice { get; } = new(); // F12's and F10's line at the bottom
+    internal Screenshot Screenshot { get; }
+    internal SourceEditor Editor { get; set; } = new();
     internal Timeline Timeline { get; }
     internal HotReload HotReload { get; }
     internal InputScript? Script { get; set; } // scripted input instead of the keyboard (ScriptedFrames)
@@ -53,6 +55,7 @@ public sealed class MainGameWindow : GameWindow
     {
         Navigator = new SceneNavigator(scene);
         Comparison = comparison;
+        Screenshot = new Screenshot(Notice);
         controls = new HostControls(this);
         Timeline = new Timeline(this);
         HotReload = new HotReload(this);
@@ -129,7 +132,7 @@ public sealed class MainGameWindow : GameWindow
     void Render(object? sender, FrameEventArgs e)
     {
         Overlay.CountFrame(e.Time);
-        Screenshot.CountFrame();
+        Notice.CountFrame();
         if (Loop != null)
         {
             RenderGame();
@@ -189,9 +192,10 @@ public sealed class MainGameWindow : GameWindow
         Screenshot.SaveIfRequested(w, h);
     }
 
-    internal void DrawOverlay() => Overlay.Draw(Navigator, Status, Screenshot.Notice, ClientSize.Width, ClientSize.Height);
+    internal void DrawOverlay() => Overlay.Draw(Navigator, Status, Notice.Text, ClientSize.Width, ClientSize.Height);
 
-    internal HostStatus Status => new(Loop?.Frame ?? 0, Overlay.Fps, Loop?.Paused ?? false, Loop?.SlowMotion ?? false, Comparison?.Describe(), Timeline.Typed);
+    internal HostStatus Status => new(Loop?.Frame ?? 0, Overlay.Fps, Loop?.Paused ?? false, Loop?.SlowMotion ?? false,
+        Comparison?.Describe(), Timeline.Typed, Comparison?.Verdict);
 
     /// <summary>Renders, then reports a GL error once on the console (or throws it, under <see cref="ThrowGLErrors"/>).</summary>
     void RenderChecked(SceneDriver driver, string what)

@@ -125,10 +125,10 @@ public class ScrubBarTests
             Check(last - 1, beforeLast, "step back");
 
             // A click on the bar goes to the frame under it; the scene does not see the click as its own.
-            window.Input.Click(MouseButton.Left, ScrubBar.X(42, span, bar), bar.Top + bar.Height / 2);
+            window.Input.Click(ScrubBar.X(42, span, bar), bar.Top + bar.Height / 2);
             window.Tick(0);
             Assert.That((window.Loop!.Frame, window.Loop.Paused), Is.EqualTo((42, true)), "a click on the tick of frame 42");
-            window.Input.Click(MouseButton.Left, ScrubBar.X(60, span, bar), bar.Bottom + 20);
+            window.Input.Click(ScrubBar.X(60, span, bar), bar.Bottom + 20);
             window.Tick(0);
             Assert.That(window.Loop.Frame, Is.EqualTo(42), "a click below the bar is the scene's");
         }
