@@ -22,6 +22,7 @@ public sealed class HostControls(MainGameWindow window)
         (",", "one frame back (replayed from 0)"),
         ("F8", "go to frame: type its number, Enter"),
         ("F9", "next golden frame"),
+        ("click the top bar", "paused: go to that frame"),
         ("F4", "slow motion (x0.25) on/off"),
         ("PageDown/PageUp", "next/previous scene"),
         ("Ctrl+PageDown/PageUp", "next/previous chapter"),
@@ -49,8 +50,17 @@ public sealed class HostControls(MainGameWindow window)
             if (window.IsExiting) return;
             if (window.Navigator.Browsing) HandleBrowserKey(window.Navigator, e);
             else if (window.Timeline.Typing) window.Timeline.Handle(e);
+            else if (e.Click is (int x, int y)) ClickScrubBar(x, y);
             else if (!e.IsChar) HandleKey(e);
         }
+    }
+
+    /// <summary>A left click on the scrub bar goes to the frame under it; anywhere else it is the scene's.</summary>
+    void ClickScrubBar(int x, int y)
+    {
+        if (window.Overlay.ScrubBarFrameAt(window, x, y) is not int frame) return;
+        window.Input.TakeClick();
+        window.Timeline.JumpTo(frame);
     }
 
     void HandleKey(KeyEvent e)
