@@ -76,6 +76,8 @@ internal sealed class HotReload(MainGameWindow window)
         var loop = window.Loop!;
         int frame = loop.Frame;
         bool paused = loop.Paused;
+        // A rubric's verdict rests on the golden frames already seen; after an edit they are the old code's.
+        window.Comparison?.Judgement.Forget();
         window.Timeline.JumpTo(frame);
         window.Loop!.Paused = paused;
         Console.WriteLine(string.Create(CultureInfo.InvariantCulture, $"hot reload: {window.Navigator.Scene.Id} replayed to frame {frame} with the edited code"));
