@@ -5,7 +5,7 @@ namespace GameFramework;
 
 /// <summary>
 /// The scaffold the book's 1.5 exercises start from (its SimpleScene template, filled in): depth test,
-/// a 60° perspective, the camera at (10, 5, 15) looking at the origin, and the grid. A starter overrides
+/// a 60° perspective, the camera at (10, 5, 15) looking at the origin (<see cref="SetView"/>), and the grid. A starter overrides
 /// <see cref="RenderScene"/> (and <c>Update</c>, animating with dTime only, never a clock).
 /// </summary>
 public abstract class GridScaffold : MatrixScene
@@ -25,10 +25,16 @@ public abstract class GridScaffold : MatrixScene
         Perspective(60.0f, (float)Width / (float)Height, 0.01f, 1000.0f);
         GL.MatrixMode(MatrixMode.Modelview);
         GL.LoadIdentity();
-        LookAt(10.0f, 5.0f, 15.0f, 0.0f, 0.0f, 0.0f, 0.0f, 1.0f, 0.0f);
+        SetView();
         grid.Render();
         RenderScene();
     }
+
+    /// <summary>
+    /// The camera: the book's, at (10, 5, 15) looking at the origin. A starter whose reference is seen from elsewhere
+    /// (mr-roboto-elbow, from the robot's side) overrides it with that camera.
+    /// </summary>
+    protected virtual void SetView() => LookAt(10.0f, 5.0f, 15.0f, 0.0f, 0.0f, 0.0f, 0.0f, 1.0f, 0.0f);
 
     /// <summary>Draw the exercise's scene here, with the view already on the modelview matrix.</summary>
     protected virtual void RenderScene() { }

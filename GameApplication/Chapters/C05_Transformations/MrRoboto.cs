@@ -7,18 +7,26 @@ namespace GameApplication.Chapters.C05_Transformations;
 public enum RobotJoints { None, Centre, Pivot }
 
 /// <summary>
+/// Where Mr.Roboto is seen from: the book's camera at (10, 5, 15), or from his right side, where the swing about X
+/// runs across the view (the pivot lesson's pictures).
+/// </summary>
+public enum RobotCamera { Book, Side }
+
+/// <summary>
 /// 1.5.9 Mr.Roboto: eight coloured cubes made into a robot with the matrix stack. The whole robot is one
 /// Push/Translate; each part is a Push, Translate, Scale, DrawCube, Pop. The feet are pushed inside their
 /// leg's Push, so they move with the leg (and live in its scaled space). The limbs swing ±20° at
 /// 50°/s, left arm with right leg, right arm with left leg. With <see cref="RobotJoints.Pivot"/> each
 /// limb turns about its top (shoulder, hip): translate its top to the origin, rotate, translate back.
-/// Perspective 60°, near 0.01, far 1000; camera at (10, 5, 15) looking at the origin. The variants of 1.5.10–1.5.12
+/// Perspective 60°, near 0.01, far 1000; camera at (10, 5, 15) looking at the origin, as in the book. From there the
+/// swing about X runs mostly towards the viewer, so the pivot lesson's pictures (the elbow exercise and its pivoted
+/// twin) take <see cref="RobotCamera.Side"/>: from his right, where the limbs swing across the view. The variants of 1.5.10–1.5.12
 /// (ortho, the reader's own matrices and LookAt) are this listing with its projection or view swapped, so they
 /// derive from it and override <see cref="SetProjection"/> or <see cref="SetView"/> only.
 /// As in the book's listing, the class carries its own copies of the chapter's helpers (LookAt, Perspective,
 /// DrawCube): Mr.Roboto is the first scene the book writes out whole.
 /// </summary>
-public class MrRoboto(RobotJoints joints = RobotJoints.Pivot) : Game
+public class MrRoboto(RobotJoints joints = RobotJoints.Pivot, RobotCamera camera = RobotCamera.Book) : Game
 {
     protected Grid grid = null!;
 
@@ -90,7 +98,10 @@ public class MrRoboto(RobotJoints joints = RobotJoints.Pivot) : Game
     {
         GL.MatrixMode(MatrixMode.Modelview);
         GL.LoadIdentity();
-        LookAt(10.0f, 5.0f, 15.0f, 0.0f, 0.0f, 0.0f, 0.0f, 1.0f, 0.0f);
+        if (camera == RobotCamera.Side) // not the book's: from his right, at his middle, so the limbs swing across the view
+            LookAt(8.0f, 4.0f, 0.0f, 0.0f, 2.5f, 0.0f, 0.0f, 1.0f, 0.0f);
+        else
+            LookAt(10.0f, 5.0f, 15.0f, 0.0f, 0.0f, 0.0f, 0.0f, 1.0f, 0.0f);
     }
 
     /// <summary>The robot's eight cubes, written out part by part as the book writes them.</summary>
