@@ -13,13 +13,7 @@ public class BoxDemoTests
     public void AxesShow() => AxesProbe.AssertAxesShow("box-demo", 0, AxesProbe.NoProjectionLookAt, "XYZ");
 
     [Test]
-    public void AxisTipsSeenFromLookAt()
-    {
-        var image = TestRender.Frame("box-demo", 0);
-        AssertNear(image, LookAtView, new Vector3(0.9f, 0, 0), Red, "X tip");
-        AssertNear(image, LookAtView, new Vector3(0, 0.9f, 0), Green, "Y tip");
-        AssertNear(image, LookAtView, new Vector3(0, 0, 0.9f), Blue, "Z tip");
-    }
+    public void AxisTipsSeenFromLookAt() => AssertAxisTipsSeenFromLookAt("box-demo");
 
     [Test]
     public void BoxDemoCubeCentre()

@@ -22,13 +22,7 @@ public class LookAtExampleTests
     public void AxesShow() => AxesProbe.AssertAxesShow("look-at", 0, AxesProbe.NoProjectionLookAt, "XYZ");
 
     [Test]
-    public void AxisTipsSeenFromLookAt()
-    {
-        var image = TestRender.Frame("look-at", 0);
-        AssertNear(image, LookAtView, new Vector3(0.9f, 0, 0), Red, "X tip");
-        AssertNear(image, LookAtView, new Vector3(0, 0.9f, 0), Green, "Y tip");
-        AssertNear(image, LookAtView, new Vector3(0, 0, 0.9f), Blue, "Z tip");
-    }
+    public void AxisTipsSeenFromLookAt() => AssertAxisTipsSeenFromLookAt("look-at");
 
     /// <summary>
     /// Expected screen positions computed by an independent re-implementation of the book's maths at 800x600: a second

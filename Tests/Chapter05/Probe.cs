@@ -43,6 +43,15 @@ public static class Probe
         Pixels.AssertColor(image, x, y, colour, message: what);
     }
 
+    /// <summary>The tips of the three axes under the look-at view with no projection.</summary>
+    public static void AssertAxisTipsSeenFromLookAt(string sceneId)
+    {
+        var image = TestRender.Frame(sceneId, 0);
+        AssertNear(image, LookAtView, new Vector3(0.9f, 0, 0), Red, "X tip");
+        AssertNear(image, LookAtView, new Vector3(0, 0.9f, 0), Green, "Y tip");
+        AssertNear(image, LookAtView, new Vector3(0, 0, 0.9f), Blue, "Z tip");
+    }
+
     /// <summary>
     /// A limb's model matrix in Mr.Roboto (robot at (-1, 1, 0), limb at (x, y)), 0.25 x 1 x 0.25 of the unit cube,
     /// turned by <paramref name="degrees"/> about X: about its top (the pivot, y = +1 of the cube) or about its centre.
