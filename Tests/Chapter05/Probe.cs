@@ -66,7 +66,9 @@ public static class Probe
 
     /// <summary>
     /// Mr.Roboto walking from the book's camera at a frame of the 1.5.9 timeline: the head and body where the layout
-    /// puts them, the right hand and the right foot where the pivot rotation by the swing angle puts them.
+    /// puts them, the right hand and the right foot where the pivot rotation by the swing angle puts them. From this camera
+    /// a centre turn puts them a few pixels off, still on the hand and the foot, so this checks the swing, not the pivot;
+    /// MrRobotoTests.TheHandHangsFromTheShoulderOnlyWithPivots checks the pivot from the side.
     /// </summary>
     public static void AssertRobotHeadAndSwingingHand(string sceneId, int frame, float leftArmDegrees)
     {
