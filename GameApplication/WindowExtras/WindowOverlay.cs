@@ -3,7 +3,7 @@ using GameApplication.Overlay;
 
 namespace GameApplication.WindowExtras;
 
-/// <summary>What the window draws in GL over the scene's frame: the scene browser, the help screen (F1), or the status line while paused, slowed or comparing.</summary>
+/// <summary>What the window draws in GL over the scene's frame: the scene browser, the help screen (F1), or the status line and the scrub bar while paused, slowed or comparing.</summary>
 internal sealed class WindowOverlay : IDisposable
 {
     readonly OverlayText text = new();
@@ -41,13 +41,26 @@ internal sealed class WindowOverlay : IDisposable
         }
         text.Draw(lines, w, h, atBottom);
         shown = (lines, h, atBottom);
+        if (!navigator.Browsing && !ShowingHelp && ShowsScrubBar(status))
+            text.DrawRectangles(ScrubBar.Layout(navigator.Scene.GoldenFrames, status.Frame, w), w, h);
     }
+
+    /// <summary>The frame a click at (x, y) goes to while the scrub bar is up, or null.</summary>
+    public int? ScrubBarFrameAt(MainGameWindow window, int x, int y)
+    {
+        var status = window.Status;
+        return !ShowingHelp && ShowsScrubBar(status)
+            ? ScrubBar.FrameAt(x, y, window.Navigator.Scene.GoldenFrames, status.Frame, window.ClientSize.Width) : null;
+    }
+
+    /// <summary>The scrub bar is up whenever the status line is (paused, slowed, comparing, typing a frame), as the timeline's keys pause.</summary>
+    public static bool ShowsScrubBar(HostStatus status) => status.Paused || status.SlowMotion || status.Mode != null || status.TypedFrame != null;
 
     /// <summary>The status line while paused, slowed, comparing or typing a frame number, wrapped; the comparison's verdict; the notice (F12, F10) under it.</summary>
     public static IReadOnlyList<OverlayLine> StatusLines(HostStatus status, string? notice, int columns)
     {
         var lines = new List<OverlayLine>();
-        if (status.Paused || status.SlowMotion || status.Mode != null || status.TypedFrame != null)
+        if (ShowsScrubBar(status))
             lines.AddRange(HelpScreen.Wrap(HelpScreen.StatusLine(status), columns).Select(l => new OverlayLine(l, Color.FromArgb(160, 255, 160))));
         foreach (var verdict in status.Verdict ?? [])
         {
