@@ -12,38 +12,11 @@ namespace Tests.Layout;
 public class SceneFixtureTests
 {
     /// <summary>
-    /// Scene classes without a fixture of their own yet: their checks are still in the per-topic fixtures of their
-    /// chapter named in the reason (1.11 and the first scenes of 1.3, 1.9 and 1.10 are split). An entry goes when its
-    /// fixture is written; the test fails on an entry that has one.
+    /// Scene classes without a fixture of their own, each with the reason: none today, every scene class of 1.3-1.11
+    /// has one. An entry needs a reason a reader accepts; the test fails on an entry whose scene has a fixture.
     /// </summary>
     public static readonly IReadOnlyDictionary<string, string> Exemptions = new Dictionary<string, string>
     {
-        ["BoxDemo"] = "not split yet: checked in Chapter05/AxesTests, Chapter05/ProbeTests, Chapter05/SpecNumberTests, Chapter05/TransformationTests",
-        ["FunctionOrder"] = "not split yet: checked in Chapter05/ProbeTests",
-        ["GridBaseline"] = "not split yet: checked in Chapter05/AxesTests, Chapter05/ProbeTests",
-        ["LookAtExample"] = "not split yet: checked in Chapter05/AxesTests, Chapter05/ProbeTests, Chapter05/SpecNumberTests",
-        ["MatrixDemo1"] = "not split yet: checked in Chapter05/AxesTests, Chapter05/ProbeTests, Chapter05/TwinTests",
-        ["MatrixDemo1Custom"] = "not split yet: checked in Chapter05/AxesTests, Chapter05/ProbeTests, Chapter05/TwinTests",
-        ["MatrixStacks"] = "not split yet: checked in Chapter05/AxesTests, Chapter05/TransformationTests",
-        ["MatrixStorage"] = "not split yet: checked in Chapter05/AxesTests, Chapter05/ProbeTests, Chapter05/TransformationTests",
-        ["MrRoboto"] = "not split yet: checked in Chapter05/AxesTests, Chapter05/ProbeTests, Chapter05/SpecNumberTests, Chapter05/TransformationTests, Chapter05/TwinTests",
-        ["MrRobotoCustom"] = "not split yet: checked in Chapter05/AxesTests, Chapter05/ProbeTests, Chapter05/TransformationTests, Chapter05/TwinTests",
-        ["MrRobotoLookAtCustom"] = "not split yet: checked in Chapter05/AxesTests, Chapter05/ProbeTests, Chapter05/TwinTests",
-        ["MrRobotoOrtho"] = "not split yet: checked in Chapter05/ProbeTests, Chapter05/SpecNumberTests, Chapter05/TwinTests",
-        ["MrRobotoOrthoCustom"] = "not split yet: checked in Chapter05/ProbeTests, Chapter05/TwinTests",
-        ["OrthoAspect"] = "not split yet: checked in Chapter05/AxesTests, Chapter05/ProbeTests, Chapter05/TransformationTests",
-        ["OrthoSample"] = "not split yet: checked in Chapter05/AxesTests, Chapter05/ProbeTests",
-        ["OwnStack"] = "not split yet: checked in Chapter05/AxesTests, Chapter05/ProbeTests, Chapter05/TwinTests",
-        ["OwnStackCustom"] = "not split yet: checked in Chapter05/AxesTests, Chapter05/ProbeTests, Chapter05/TwinTests",
-        ["ParentChild"] = "not split yet: checked in Chapter05/AxesTests, Chapter05/TransformationTests",
-        ["PerspectiveSample"] = "not split yet: checked in Chapter05/AxesTests, Chapter05/ProbeTests, Chapter05/SpecNumberTests",
-        ["PixelPerfect"] = "not split yet: checked in Chapter05/ProbeTests",
-        ["RotateSample"] = "not split yet: checked in Chapter05/AxesTests, Chapter05/ProbeTests, Chapter05/TransformationTests",
-        ["ScaleSample"] = "not split yet: checked in Chapter05/AxesTests, Chapter05/ProbeTests, Chapter05/TransformationTests",
-        ["SolarSystem"] = "not split yet: checked in Chapter05/AxesTests, Chapter05/ProbeTests, Chapter05/TransformationTests, Chapter05/TwinTests",
-        ["SolarSystemCustom"] = "not split yet: checked in Chapter05/AxesTests, Chapter05/ProbeTests, Chapter05/TransformationTests, Chapter05/TwinTests",
-        ["SplitScreen"] = "not split yet: checked in Chapter05/ProbeTests",
-        ["TranslateSample"] = "not split yet: checked in Chapter05/AxesTests, Chapter05/ProbeTests, Chapter06/LightingOracle",
     };
 
     static IEnumerable<Type> SceneTypes() =>
