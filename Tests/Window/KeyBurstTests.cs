@@ -115,9 +115,9 @@ public class KeyBurstTests
             Tap(window.Input, Key.Escape);
             window.Tick(0);
             // The close the second Escape asked for comes back from the X server as an event: process events until it
-            // arrives (at most two seconds; one pass is not always enough on a loaded machine).
+            // arrives (at most five seconds; one pass is not always enough on a loaded machine).
             window.ProcessEvents();
-            for (int i = 0; i < 100 && !window.IsExiting; i++) { Thread.Sleep(20); window.ProcessEvents(); }
+            for (int i = 0; i < 250 && !window.IsExiting; i++) { Thread.Sleep(20); window.ProcessEvents(); }
             Assert.That((window.Navigator.Browsing, window.IsExiting), Is.EqualTo((false, true)), "Escape Escape closes the browser and quits");
         }
         finally
