@@ -52,18 +52,7 @@ public class HotReloadTests
     [TearDown]
     public void Unedit() => EditableScene.Edited = false;
 
-    static MainGameWindow OpenWindow(SceneInfo scene)
-    {
-        if (string.IsNullOrEmpty(Environment.GetEnvironmentVariable("DISPLAY")))
-            Assert.Ignore("no X display (DISPLAY is not set): the window test runs under Xvfb, as .ci/run does");
-        var window = MainGameWindow.Open(scene);
-        window.Script = scene.Script ?? InputScript.None; // the offscreen host's input
-        window.ThrowGLErrors = true;
-        window.Visible = true;
-        window.ProcessEvents();
-        window.StartScene();
-        return window;
-    }
+    static MainGameWindow OpenWindow(SceneInfo scene) => TestWindow.OpenLikeOffscreen(scene);
 
     /// <summary>Real time of <paramref name="frames"/> 1/60 s ticks: the scene runs, not paused.</summary>
     static void Run(MainGameWindow window, int frames)

@@ -71,8 +71,7 @@ public class ScrubBarTests
     [Test]
     public void TicksAndMarkerStandWhereTheLayoutPutsThemAndTheFrameIsTheOffscreenOne()
     {
-        if (string.IsNullOrEmpty(Environment.GetEnvironmentVariable("DISPLAY")))
-            Assert.Ignore("no X display (DISPLAY is not set): the window test runs under Xvfb, as .ci/run does");
+        TestWindow.RequireDisplay();
         const string sceneId = "mr-roboto";
         var scene = SceneCatalog.Find(sceneId);
         int[] goldens = scene.GoldenFrames;
@@ -85,14 +84,9 @@ public class ScrubBarTests
         }
         string atLast = Offscreen(last), beforeLast = Offscreen(last - 1);
 
-        using var window = MainGameWindow.Open(scene);
+        using var window = TestWindow.OpenLikeOffscreen(scene);
         try
         {
-            window.Script = scene.Script ?? GameHosting.InputScript.None;
-            window.ThrowGLErrors = true;
-            window.Visible = true;
-            window.ProcessEvents();
-            window.StartScene();
             int w = window.ClientSize.Width, h = window.ClientSize.Height;
             var bar = ScrubBar.Bar(w);
             int span = ScrubBar.Span(goldens, last);

@@ -1,4 +1,5 @@
 using GameApplication;
+using GameHosting;
 using OpenTK.Input;
 
 namespace Tests.Window;
@@ -17,6 +18,19 @@ internal static class TestWindow
     {
         RequireDisplay();
         return Started(MainGameWindow.Open(SceneCatalog.Find(sceneId)));
+    }
+
+    /// <summary>
+    /// The window on <paramref name="scene"/> driven as the offscreen host drives it (the scene's scripted input, GL
+    /// errors thrown), so its frame N can be compared with an offscreen render of frame N.
+    /// </summary>
+    public static MainGameWindow OpenLikeOffscreen(SceneInfo scene)
+    {
+        RequireDisplay();
+        var window = MainGameWindow.Open(scene);
+        window.Script = scene.Script ?? InputScript.None;
+        window.ThrowGLErrors = true;
+        return Started(window);
     }
 
     /// <summary>Shows <paramref name="window"/> and starts its scene.</summary>

@@ -18,19 +18,7 @@ namespace Tests.Window;
 [NonParallelizable]
 public class TimelineTests
 {
-    static MainGameWindow OpenWindow(string sceneId)
-    {
-        if (string.IsNullOrEmpty(Environment.GetEnvironmentVariable("DISPLAY")))
-            Assert.Ignore("no X display (DISPLAY is not set): the window test runs under Xvfb, as .ci/run does");
-        var scene = SceneCatalog.Find(sceneId);
-        var window = MainGameWindow.Open(scene);
-        window.Script = scene.Script ?? InputScript.None; // the offscreen host's input
-        window.ThrowGLErrors = true;
-        window.Visible = true;
-        window.ProcessEvents();
-        window.StartScene();
-        return window;
-    }
+    static MainGameWindow OpenWindow(string sceneId) => TestWindow.OpenLikeOffscreen(SceneCatalog.Find(sceneId));
 
     static void Tap(MainGameWindow window, Key key)
     {
