@@ -39,7 +39,7 @@ internal sealed class HotReload(MainGameWindow window)
 {
     int seen = HotReloadHandler.Applied;
     long lastSaved = long.MinValue;
-    string? savedState, savedScene;
+    (string? Scene, int Frame, bool Paused) saved;
 
     /// <summary>Under <c>dotnet watch</c>: the file the scene and frame are kept in across a restart; null otherwise.</summary>
     public string? StatePath { get; set; } = Environment.GetEnvironmentVariable("DOTNET_WATCH") == "1" ? DefaultStatePath : null;
@@ -90,11 +90,12 @@ internal sealed class HotReload(MainGameWindow window)
     public void Save(bool force)
     {
         if (StatePath == null || window.Loop == null) return;
-        string scene = window.Navigator.Scene.Id;
-        var state = string.Create(CultureInfo.InvariantCulture, $"{scene} {window.Loop.Frame} {(window.Loop.Paused ? "paused" : "running")}");
+        // Called every tick: compares the parts and builds the line only when it is written (no per-frame string).
+        var current = (Scene: window.Navigator.Scene.Id, window.Loop.Frame, window.Loop.Paused);
         long now = Environment.TickCount64;
-        if (state == savedState || (!force && scene == savedScene && now - lastSaved < 1000)) return;
-        (savedState, savedScene, lastSaved) = (state, scene, now);
+        if (current == saved || (!force && current.Scene == saved.Scene && now - lastSaved < 1000)) return;
+        (saved, lastSaved) = (current, now);
+        var state = string.Create(CultureInfo.InvariantCulture, $"{current.Scene} {current.Frame} {(current.Paused ? "paused" : "running")}");
         try
         {
             // Written beside and renamed over, so a restart never reads half a line.
